@@ -1,0 +1,25 @@
+//! slosh: a weakly-compressible SPH model of a small sloshing tank.
+//!
+//! The solver (this crate's modules below) knows nothing of FMI.
+
+pub mod boundary;
+pub mod continuity;
+pub mod eos;
+pub mod frame;
+pub mod geometry;
+pub mod kernel;
+pub mod linalg;
+pub mod momentum;
+pub mod motion;
+pub mod neighbours;
+pub mod newmark;
+pub mod particles;
+pub mod renormalisation;
+pub mod scene;
+pub mod solver;
+pub mod timestep;
+pub mod viscosity;
+pub mod diagnostics;
+pub mod output;
+pub mod run;
+pub mod simulation;

@@ -1,0 +1,67 @@
+//! Prescribed tank motion of standalone runs: the acceleration a_tank(t).
+
+use crate::scene::{Interpolation, Motion};
+use nalgebra::Vector3;
+use std::f64::consts::PI;
+
+/// Tank acceleration at time t [m/s^2].
+pub fn acceleration(motion: &Motion, t: f64) -> Vector3<f64> {
+    match motion {
+        Motion::None | Motion::FreeDecay { .. } => Vector3::zeros(),
+        Motion::Harmonic { amplitude, frequency, direction, ramp_time } => {
+            let omega = 2.0 * PI * frequency;
+            let dir = Vector3::from(*direction).normalize();
+            dir * (-amplitude * omega * omega * (omega * t).sin() * ramp(t, *ramp_time))
+        }
+        Motion::Table { rows, interpolation } => table(rows, *interpolation, t),
+    }
+}
+
+/// Smooth ramp 0 -> 1 over `duration`: (1 - cos(pi t / T)) / 2.
+fn ramp(t: f64, duration: f64) -> f64 {
+    if t >= duration { 1.0 } else { 0.5 * (1.0 - (PI * t / duration).cos()) }
+}
+
+fn table(rows: &[[f64; 4]], interpolation: Interpolation, t: f64) -> Vector3<f64> {
+    let row = |r: &[f64; 4]| Vector3::new(r[1], r[2], r[3]);
+    let after = rows.partition_point(|r| r[0] <= t);
+    if after == 0 {
+        return row(&rows[0]);
+    }
+    if after == rows.len() {
+        return row(&rows[rows.len() - 1]);
+    }
+    let (a, b) = (&rows[after - 1], &rows[after]);
+    match interpolation {
+        Interpolation::Hold => row(a),
+        Interpolation::Linear => {
+            let s = (t - a[0]) / (b[0] - a[0]);
+            row(a) * (1.0 - s) + row(b) * s
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn harmonic_is_minus_omega_squared_displacement_after_ramp() {
+        let m = Motion::Harmonic { amplitude: 0.01, frequency: 2.0, direction: [2.0, 0.0, 0.0], ramp_time: 0.5 };
+        let t = 0.6;
+        let w = 4.0 * PI;
+        assert!((acceleration(&m, t).x + 0.01 * w * w * (w * t).sin()).abs() < 1e-12);
+        assert_eq!(acceleration(&m, 0.0).x, 0.0);
+    }
+
+    #[test]
+    fn table_interpolates_and_holds() {
+        let rows = vec![[0.0, 0.0, 0.0, 0.0], [1.0, 2.0, 0.0, -4.0]];
+        let lin = Motion::Table { rows: rows.clone(), interpolation: Interpolation::Linear };
+        let hold = Motion::Table { rows, interpolation: Interpolation::Hold };
+        assert_eq!(acceleration(&lin, 0.25), Vector3::new(0.5, 0.0, -1.0));
+        assert_eq!(acceleration(&hold, 0.99), Vector3::zeros());
+        assert_eq!(acceleration(&hold, 1.0), Vector3::new(2.0, 0.0, -4.0));
+        assert_eq!(acceleration(&lin, 5.0), Vector3::new(2.0, 0.0, -4.0));
+    }
+}

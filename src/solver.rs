@@ -1,0 +1,496 @@
+//! The scheme: combines the terms of eqs. 15-22 and the Adami walls into one weakly-compressible
+//! SPH solver in the tank frame, advanced by the explicit Newmark scheme.
+//!
+//! Per step: predict velocities; one neighbour pass at mid-step for the continuity rate; drift
+//! positions and densities; rebuild the cells; one pass for renormalisation and walls; one pass
+//! for the accelerations, the density diffusion and the loads on the tank; correct.
+//! Every pass gathers per particle, so results do not depend on the thread count.
+
+use crate::boundary::{WallState, WallSums};
+use crate::continuity;
+use crate::eos::Tait;
+use crate::frame::{TankFrame, TankKinematics, to_world};
+use crate::geometry;
+use crate::kernel::WendlandC2;
+use crate::momentum;
+use crate::neighbours::CellGrid;
+use crate::newmark::Newmark;
+use crate::particles::Particles;
+use crate::renormalisation::{self, Renormalised};
+use crate::scene::{DensityDiffusion, Scene, WallSlip};
+use crate::timestep::{self, Factors, Limit, Limits};
+use crate::viscosity;
+use nalgebra::{SVector, Vector3};
+use rayon::prelude::*;
+
+#[derive(Debug, thiserror::Error)]
+pub enum SolverError {
+    #[error("unstable step at t = {time} s: {reason}; the state before the step is kept")]
+    Unstable { time: f64, reason: String },
+    #[error("invalid tank motion at t = {time} s: {reason}")]
+    InvalidInput { time: f64, reason: String },
+    #[error("cannot start the worker threads: {0}")]
+    Threads(String),
+}
+
+/// Constants of a run, derived once from the scene.
+#[derive(Clone, Debug)]
+pub struct Config<const D: usize> {
+    pub kernel: WendlandC2<D>,
+    pub eos: Tait,
+    pub newmark: Newmark,
+    pub factors: Factors,
+    pub h: f64,
+    pub dx: f64,
+    pub nu: f64,
+    pub alpha: f64,
+    pub delta: f64,
+    pub density_diffusion: DensityDiffusion,
+    pub pressure: bool,
+    pub artificial_viscosity: bool,
+    pub laminar_viscosity: bool,
+    pub body_force: bool,
+    pub wall_slip: WallSlip,
+    pub gravity: Vector3<f64>,
+    pub fixed_dt: Option<f64>,
+    pub max_density_deviation: f64,
+    pub tank_extent: SVector<f64, D>,
+    pub periodic_x: Option<f64>,
+    pub reference_point: Vector3<f64>,
+}
+
+impl<const D: usize> Config<D> {
+    pub fn new(scene: &Scene) -> Self {
+        let n = &scene.numerics;
+        let h = scene.smoothing_length();
+        let tank_extent = SVector::<f64, D>::from_fn(|a, _| match (D, a) {
+            (_, 0) => scene.tank.length,
+            (3, 1) => scene.tank.width,
+            _ => scene.tank.height,
+        });
+        Self {
+            kernel: WendlandC2::new(h),
+            eos: Tait::new(scene.fluid.density, scene.sound_speed()),
+            newmark: Newmark { gamma: n.newmark_gamma, beta: n.newmark_beta },
+            factors: Factors { cfl: n.cfl, force: n.force_factor, viscous: n.viscous_factor },
+            h,
+            dx: n.dx,
+            nu: scene.fluid.viscosity,
+            alpha: n.alpha,
+            delta: n.delta,
+            density_diffusion: if n.delta > 0.0 { n.density_diffusion } else { DensityDiffusion::Off },
+            pressure: scene.physics.pressure,
+            artificial_viscosity: scene.physics.artificial_viscosity && n.alpha > 0.0,
+            laminar_viscosity: scene.physics.laminar_viscosity && scene.fluid.viscosity > 0.0,
+            body_force: scene.physics.body_force,
+            wall_slip: scene.physics.wall_slip,
+            gravity: scene.gravity(),
+            fixed_dt: n.fixed_dt,
+            max_density_deviation: n.max_density_deviation,
+            tank_extent,
+            periodic_x: scene.tank.periodic_x.then_some(scene.tank.length),
+            reference_point: Vector3::from(scene.tank.reference_point),
+        }
+    }
+
+    fn frame(&self, kinematics: &TankKinematics) -> TankFrame<D> {
+        let gravity = if self.body_force { self.gravity } else { Vector3::zeros() };
+        let kinematics = if self.body_force { *kinematics } else { TankKinematics::default() };
+        TankFrame::new(&gravity, &kinematics)
+    }
+}
+
+/// Force and moment the liquid exerts on the tank through the wall interactions, world axes
+/// (per unit width in 2D).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Loads {
+    pub force: Vector3<f64>,
+    pub moment: Vector3<f64>,
+}
+
+/// The complete solver state: restoring it and repeating the same steps repeats the outputs
+/// bit for bit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct State<const D: usize> {
+    pub time: f64,
+    pub steps: u64,
+    pub particles: Particles<D>,
+    /// a^n of each fluid particle.
+    pub acceleration: Vec<SVector<f64, D>>,
+    /// delta h c0 D_i at the last two evaluations.
+    pub diffusion: Vec<f64>,
+    pub diffusion_previous: Vec<f64>,
+    /// The tank motion of the last evaluation.
+    pub kinematics: TankKinematics,
+    pub loads: Loads,
+    pub limits: Limits,
+    /// Size and limiting rule of the last step taken.
+    pub last_dt: f64,
+    pub last_limit: Limit,
+}
+
+/// Per fluid particle results of the force pass.
+#[derive(Clone, Copy, Debug)]
+struct Rates<const D: usize> {
+    acceleration: SVector<f64, D>,
+    diffusion: f64,
+    wall_acceleration: SVector<f64, D>,
+    wall_moment: Vector3<f64>,
+}
+
+impl<const D: usize> Default for Rates<D> {
+    fn default() -> Self {
+        Self { acceleration: SVector::zeros(), diffusion: 0.0, wall_acceleration: SVector::zeros(), wall_moment: Vector3::zeros() }
+    }
+}
+
+/// Buffers reused from step to step, so the step loop allocates nothing.
+#[derive(Clone, Debug)]
+struct Scratch<const D: usize> {
+    grid: CellGrid<D>,
+    positions: Vec<SVector<f64, D>>,
+    velocities: Vec<SVector<f64, D>>,
+    predicted_velocity: Vec<SVector<f64, D>>,
+    continuity_rate: Vec<f64>,
+    renormalised: Vec<Renormalised<D>>,
+    walls: Vec<WallState<D>>,
+    rates: Vec<Rates<D>>,
+}
+
+pub struct Solver<const D: usize> {
+    config: Config<D>,
+    state: State<D>,
+    trial: State<D>,
+    scratch: Scratch<D>,
+    pool: rayon::ThreadPool,
+}
+
+impl<const D: usize> Solver<D> {
+    /// Builds the particles of a validated scene and evaluates the initial accelerations.
+    pub fn new(scene: &Scene, kinematics: TankKinematics) -> Result<Self, SolverError> {
+        let config = Config::<D>::new(scene);
+        let particles = geometry::build::<D>(scene, &config.eos);
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(scene.numerics.threads).build().map_err(|e| SolverError::Threads(e.to_string()))?;
+        let n = particles.len();
+        let nf = particles.n_fluid;
+        let (lower, upper) = bounding_box(&particles.position);
+        let margin = SVector::<f64, D>::repeat(config.kernel.support());
+        let grid = CellGrid::new(lower - margin, upper + margin, config.kernel.support(), config.periodic_x);
+        let scratch = Scratch {
+            grid,
+            positions: particles.position.clone(),
+            velocities: particles.velocity.clone(),
+            predicted_velocity: vec![SVector::zeros(); nf],
+            continuity_rate: vec![0.0; nf],
+            renormalised: vec![Renormalised::default(); nf],
+            walls: Vec::with_capacity(n - nf),
+            rates: vec![Rates::default(); nf],
+        };
+        let state = State {
+            time: 0.0,
+            steps: 0,
+            particles,
+            acceleration: vec![SVector::zeros(); nf],
+            diffusion: vec![0.0; nf],
+            diffusion_previous: vec![0.0; nf],
+            kinematics,
+            loads: Loads::default(),
+            limits: Limits { cfl: f64::INFINITY, force: f64::INFINITY, viscous: f64::INFINITY },
+            last_dt: 0.0,
+            last_limit: Limit::Cfl,
+        };
+        let mut solver = Self { config, trial: state.clone(), state, scratch, pool };
+        solver.check_kinematics(&kinematics)?;
+        let Self { config, state, scratch, pool, .. } = &mut solver;
+        pool.install(|| {
+            scratch.velocities.clone_from(&state.particles.velocity);
+            evaluate(config, state, scratch, &kinematics);
+        });
+        state.diffusion_previous.clone_from(&state.diffusion);
+        state.limits = limits(config, state);
+        solver.trial = solver.state.clone();
+        Ok(solver)
+    }
+
+    pub fn config(&self) -> &Config<D> {
+        &self.config
+    }
+
+    pub fn state(&self) -> &State<D> {
+        &self.state
+    }
+
+    /// Replaces the state (e.g. one saved earlier from the same scene).
+    pub fn set_state(&mut self, state: State<D>) {
+        self.state = state;
+    }
+
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    /// The step the stability limits allow now.
+    pub fn stable_dt(&self) -> (f64, Limit) {
+        match self.config.fixed_dt {
+            Some(dt) => (dt, Limit::Fixed),
+            None => self.state.limits.smallest(),
+        }
+    }
+
+    /// Sub-cycles to exactly `t_end`, with the tank motion given as a function of time. On an
+    /// unstable step the state before that step is kept and the error says why.
+    pub fn advance_to(&mut self, t_end: f64, kinematics: &dyn Fn(f64) -> TankKinematics) -> Result<(), SolverError> {
+        while self.state.time < t_end {
+            let (stable, limit) = self.stable_dt();
+            let (dt, lands) = timestep::landing_step(self.state.time, t_end, stable);
+            let t_new = if lands { t_end } else { self.state.time + dt };
+            let motion = kinematics(t_new);
+            self.check_kinematics(&motion)?;
+            self.step(dt, t_new, &motion)?;
+            self.state.last_limit = if dt < stable { Limit::Landing } else { limit };
+        }
+        Ok(())
+    }
+
+    fn check_kinematics(&self, k: &TankKinematics) -> Result<(), SolverError> {
+        if k.acceleration.iter().all(|a| a.is_finite()) {
+            Ok(())
+        } else {
+            Err(SolverError::InvalidInput { time: self.state.time, reason: format!("tank acceleration {:?} is not finite", k.acceleration.as_slice()) })
+        }
+    }
+
+    /// One Newmark step of size dt ending at t_new, computed on a copy of the state that
+    /// replaces it only when the step is sound.
+    fn step(&mut self, dt: f64, t_new: f64, kinematics: &TankKinematics) -> Result<(), SolverError> {
+        let Self { config, state, trial, scratch, pool } = self;
+        trial.clone_from(state);
+        pool.install(|| {
+            drift(config, trial, scratch, dt);
+            check_drift(config, trial)?;
+            scratch.velocities.clone_from(&trial.particles.velocity);
+            let nm = config.newmark;
+            scratch.velocities[..trial.particles.n_fluid]
+                .par_iter_mut()
+                .zip(scratch.predicted_velocity.par_iter().zip(trial.acceleration.par_iter()))
+                .for_each(|(u, (u_p, a))| *u = nm.evaluation_velocity(u_p, a, dt));
+            evaluate(config, trial, scratch, kinematics);
+            correct(config, trial, scratch, dt);
+            check_finite(trial)
+        })
+        .map_err(|reason| SolverError::Unstable { time: state.time, reason })?;
+        trial.time = t_new;
+        trial.steps += 1;
+        trial.last_dt = dt;
+        trial.limits = limits(config, trial);
+        std::mem::swap(state, trial);
+        Ok(())
+    }
+}
+
+fn bounding_box<const D: usize>(positions: &[SVector<f64, D>]) -> (SVector<f64, D>, SVector<f64, D>) {
+    positions.iter().fold((SVector::repeat(f64::MAX), SVector::repeat(f64::MIN)), |(lo, hi), x| (lo.inf(x), hi.sup(x)))
+}
+
+/// Predicts velocities, takes the continuity rate at mid-step, then drifts densities and
+/// positions to the end of the step.
+fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &mut Scratch<D>, dt: f64) {
+    let nm = config.newmark;
+    let p = &mut state.particles;
+    let nf = p.n_fluid;
+    scratch
+        .predicted_velocity
+        .par_iter_mut()
+        .zip(p.velocity[..nf].par_iter().zip(state.acceleration.par_iter()))
+        .for_each(|(u_p, (u, a))| *u_p = nm.predict_velocity(u, a, dt));
+    scratch.positions.clone_from(&p.position);
+    scratch.positions[..nf].par_iter_mut().zip(scratch.predicted_velocity.par_iter()).for_each(|(x, u_p)| *x = nm.midpoint(x, u_p, dt));
+    wrap_periodic(config, &mut scratch.positions[..nf]);
+    scratch.grid.build(&scratch.positions);
+
+    let (kernel, grid, mid, u_p) = (&config.kernel, &scratch.grid, &scratch.positions, &scratch.predicted_velocity);
+    let mass = &p.mass;
+    scratch.continuity_rate.par_iter_mut().enumerate().for_each(|(i, rate)| {
+        let mut sum = 0.0;
+        grid.for_each_neighbour(mid, &mid[i], |j, x_ij, r| {
+            if j == i {
+                return;
+            }
+            let u_j = if j < nf { u_p[j] } else { SVector::zeros() };
+            sum += continuity::velocity_divergence(mass[j], &(u_p[i] - u_j), &kernel.gradient(&x_ij, r));
+        });
+        *rate = sum;
+    });
+
+    let rates = scratch.continuity_rate.par_iter().zip(state.diffusion.par_iter().zip(state.diffusion_previous.par_iter()));
+    p.density[..nf].par_iter_mut().zip(rates).for_each(|(rho, (c, (d, d_prev)))| *rho = nm.drift_density(*rho, *c, *d, *d_prev, dt));
+    let (positions, velocities) = (&mut p.position[..nf], &p.velocity[..nf]);
+    positions
+        .par_iter_mut()
+        .zip(velocities.par_iter().zip(state.acceleration.par_iter()))
+        .for_each(|(x, (u, a))| *x = nm.predict_position(x, u, a, dt));
+    wrap_periodic(config, &mut p.position[..nf]);
+    std::mem::swap(&mut state.diffusion, &mut state.diffusion_previous);
+}
+
+fn wrap_periodic<const D: usize>(config: &Config<D>, positions: &mut [SVector<f64, D>]) {
+    if let Some(period) = config.periodic_x {
+        positions.par_iter_mut().for_each(|x| x[0] = x[0].rem_euclid(period));
+    }
+}
+
+/// Corrects velocities and positions with the new accelerations (eqs. 37-38).
+fn correct<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &Scratch<D>, dt: f64) {
+    let nm = config.newmark;
+    let nf = state.particles.n_fluid;
+    let (positions, velocities) = (&mut state.particles.position[..nf], &mut state.particles.velocity[..nf]);
+    velocities.par_iter_mut().zip(scratch.predicted_velocity.par_iter().zip(state.acceleration.par_iter())).for_each(|(u, (u_p, a))| {
+        *u = nm.correct_velocity(u_p, a, dt);
+    });
+    if nm.beta != 0.0 {
+        positions.par_iter_mut().zip(state.acceleration.par_iter()).for_each(|(x, a)| *x = nm.correct_position(x, a, dt));
+        wrap_periodic(config, positions);
+    }
+}
+
+/// Refuses a drift that took a particle out of the tank or a density past its bound.
+fn check_drift<const D: usize>(config: &Config<D>, state: &State<D>) -> Result<(), String> {
+    let p = &state.particles;
+    let tolerance = config.dx;
+    let outside = p.position[..p.n_fluid].par_iter().position_first(|x| {
+        (0..D).any(|a| !(config.periodic_x.is_some() && a == 0) && !(x[a] >= -tolerance && x[a] <= config.tank_extent[a] + tolerance))
+    });
+    if let Some(i) = outside {
+        return Err(format!("fluid particle {i} left the tank at {:?}", to_world(&p.position[i]).as_slice()));
+    }
+    let rho0 = config.eos.rho0;
+    let bound = config.max_density_deviation;
+    if let Some(i) = p.density[..p.n_fluid].par_iter().position_first(|rho| !((rho / rho0 - 1.0).abs() <= bound)) {
+        return Err(format!("density of fluid particle {i} is {} kg/m^3, beyond the bound |rho/rho0 - 1| <= {bound}", p.density[i]));
+    }
+    Ok(())
+}
+
+fn check_finite<const D: usize>(state: &State<D>) -> Result<(), String> {
+    let p = &state.particles;
+    let bad = (0..p.n_fluid).into_par_iter().position_first(|i| {
+        !(p.velocity[i].iter().all(|v| v.is_finite()) && p.position[i].iter().all(|v| v.is_finite()) && state.acceleration[i].iter().all(|v| v.is_finite()))
+    });
+    match bad {
+        Some(i) => Err(format!("fluid particle {i} has a non-finite position, velocity or acceleration")),
+        None => Ok(()),
+    }
+}
+
+/// Limits for the next step from the state's velocities and accelerations.
+fn limits<const D: usize>(config: &Config<D>, state: &State<D>) -> Limits {
+    let p = &state.particles;
+    let max_speed = p.velocity[..p.n_fluid].par_iter().map(|u| u.norm()).reduce(|| 0.0, f64::max);
+    let max_acceleration = state.acceleration.par_iter().map(|a| a.norm()).reduce(|| 0.0, f64::max);
+    let nu = config.laminar_viscosity.then_some(config.nu);
+    Limits::new(&config.factors, config.h, config.eos.c0, max_speed, max_acceleration, nu)
+}
+
+/// The force evaluation at the state's positions and densities, with `scratch.velocities` as
+/// the velocities of velocity-dependent terms: walls, renormalisation, then accelerations,
+/// density diffusion and the loads on the tank.
+fn evaluate<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &mut Scratch<D>, kinematics: &TankKinematics) {
+    let frame = config.frame(kinematics);
+    let p = &mut state.particles;
+    let nf = p.n_fluid;
+    let eos = config.eos;
+    p.pressure[..nf].par_iter_mut().zip(p.density[..nf].par_iter()).for_each(|(pr, rho)| *pr = eos.pressure(*rho));
+    scratch.grid.build(&p.position);
+    let (kernel, grid) = (&config.kernel, &scratch.grid);
+
+    let velocities = &scratch.velocities;
+    let pr: &Particles<D> = p;
+    (nf..pr.len())
+        .into_par_iter()
+        .map(|w| {
+            let mut sums = WallSums::default();
+            let x_w = &pr.position[w];
+            grid.for_each_neighbour(&pr.position, x_w, |f, x_wf, r| {
+                if f < nf {
+                    sums.add(kernel.value(r), pr.pressure[f], pr.density[f], &x_wf, &velocities[f]);
+                }
+            });
+            sums.finish(&frame.body_acceleration(x_w, &SVector::zeros()), &eos, config.wall_slip)
+        })
+        .collect_into_vec(&mut scratch.walls);
+    for (k, wall) in scratch.walls.iter().enumerate() {
+        p.pressure[nf + k] = wall.pressure;
+        p.density[nf + k] = wall.density;
+        scratch.velocities[nf + k] = wall.velocity;
+    }
+
+    let pr: &Particles<D> = p;
+    if config.density_diffusion == DensityDiffusion::Renormalised {
+        scratch.renormalised.par_iter_mut().enumerate().for_each(|(i, out)| {
+            let mut sums = renormalisation::Sums::default();
+            grid.for_each_neighbour(&pr.position, &pr.position[i], |j, x_ij, r| {
+                if j != i && j < nf {
+                    sums.add(&x_ij, kernel.gradient_factor(r), pr.volume(j), pr.density[i], pr.density[j]);
+                }
+            });
+            *out = renormalisation::finish(&sums);
+        });
+    }
+
+    let (velocities, renormalised) = (&scratch.velocities, &scratch.renormalised);
+    let (h, c0) = (config.h, eos.c0);
+    let reference = config.reference_point;
+    scratch.rates.par_iter_mut().enumerate().for_each(|(i, out)| {
+        let (x_i, u_i, rho_i) = (&pr.position[i], &velocities[i], pr.density[i]);
+        let p_over_rho2_i = pr.pressure[i] / (rho_i * rho_i);
+        let mut rates = Rates::default();
+        grid.for_each_neighbour(&pr.position, x_i, |j, x_ij, r| {
+            if j == i {
+                return;
+            }
+            let is_wall = j >= nf;
+            let (m_j, rho_j) = (pr.mass[j], pr.density[j]);
+            let f = kernel.gradient_factor(r);
+            let grad = x_ij * f;
+            let mut acc = SVector::<f64, D>::zeros();
+            if config.pressure {
+                acc += grad * momentum::pressure_coefficient(m_j, p_over_rho2_i, pr.pressure[j] / (rho_j * rho_j));
+            }
+            if config.artificial_viscosity {
+                let u_ij = if is_wall { *u_i } else { u_i - velocities[j] };
+                let pi_ij = viscosity::artificial_viscosity(config.alpha, c0, h, &u_ij, &x_ij, r, 0.5 * (rho_i + rho_j));
+                acc -= grad * (m_j * pi_ij);
+            }
+            if config.laminar_viscosity && !(is_wall && config.wall_slip == WallSlip::FreeSlip) {
+                acc += (u_i - velocities[j]) * viscosity::laminar_viscosity_coefficient(m_j, config.nu, rho_i, rho_j, f, r, h);
+            }
+            if is_wall {
+                rates.wall_acceleration += acc;
+                let arm = to_world(&(x_i - x_ij)) - reference;
+                rates.wall_moment += arm.cross(&to_world(&(-acc * pr.mass[i])));
+            } else if config.density_diffusion != DensityDiffusion::Off {
+                let zero = SVector::zeros();
+                let (g_i, g_j) = match config.density_diffusion {
+                    DensityDiffusion::Renormalised => (&renormalised[i].density_gradient, &renormalised[j].density_gradient),
+                    _ => (&zero, &zero),
+                };
+                let psi = continuity::psi(config.density_diffusion, rho_i, rho_j, g_i, g_j, &x_ij);
+                rates.diffusion += continuity::diffusion_pair(psi, f, pr.volume(j));
+            }
+            rates.acceleration += acc;
+        });
+        rates.acceleration += frame.body_acceleration(x_i, u_i);
+        rates.diffusion = continuity::diffusion_rate(config.delta, h, c0, rates.diffusion);
+        *out = rates;
+    });
+
+    let mut loads = Loads::default();
+    for (i, r) in scratch.rates.iter().enumerate() {
+        state.acceleration[i] = r.acceleration;
+        state.diffusion[i] = r.diffusion;
+        loads.force -= to_world(&(r.wall_acceleration * state.particles.mass[i]));
+        loads.moment += r.wall_moment;
+    }
+    state.loads = loads;
+    state.kinematics = *kinematics;
+}
