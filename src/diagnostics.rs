@@ -68,7 +68,7 @@ impl Observer {
         let rho0 = config.eos.rho0;
         let max_dev = fluid.clone().map(|i| (p.density[i] / rho0 - 1.0).abs()).fold(0.0, f64::max);
         let max_velocity = fluid.clone().map(|i| p.velocity[i].norm()).fold(0.0, f64::max);
-        let rigid = to_world(&(to_solver::<D>(&config.gravity) - to_solver::<D>(&state.kinematics.acceleration))) * mass;
+        let rigid = to_world(&(to_solver::<D>(&config.gravity_at(state.time)) - to_solver::<D>(&state.kinematics.acceleration))) * mass;
         let force = state.loads.force * s;
         Diagnostics {
             time: state.time,
@@ -99,7 +99,7 @@ impl Observer {
         let mut upper = solver.config().tank_extent;
         upper.add_scalar_mut(kernel.support());
         let mut grid = CellGrid::new(lower, upper, kernel.support(), solver.config().periodic_x);
-        grid.build(fluid_positions);
+        grid.build(fluid_positions, fluid_positions.len());
         let dz = 0.25 * solver.config().dx;
         let samples = (self.tank_height / dz).ceil() as usize;
         self.probes

@@ -28,6 +28,14 @@ impl Tait {
         let ratio = (p / self.b + 1.0).max(f64::MIN_POSITIVE);
         self.rho0 * ratio.powf(1.0 / self.gamma)
     }
+
+    /// Specific internal energy e(rho) with de/drho = P/rho^2 and e(rho0) = 0, so that kinetic,
+    /// potential and internal energy add up to what the pressure forces conserve.
+    pub fn internal_energy(&self, rho: f64) -> f64 {
+        let g = self.gamma;
+        let e = |r: f64| self.b * (r.powf(g - 1.0) / ((g - 1.0) * self.rho0.powf(g)) + 1.0 / r);
+        e(rho) - e(self.rho0)
+    }
 }
 
 #[cfg(test)]
@@ -43,5 +51,15 @@ mod tests {
         let e = 1e-4;
         let slope = (eos.pressure(998.0 + e) - eos.pressure(998.0 - e)) / (2.0 * e);
         assert!((slope / 400.0 - 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn internal_energy_is_the_work_of_pressure() {
+        let eos = Tait::new(998.0, 20.0);
+        let rho = 1003.0;
+        let e = 1e-3;
+        let slope = (eos.internal_energy(rho + e) - eos.internal_energy(rho - e)) / (2.0 * e);
+        assert!((slope / (eos.pressure(rho) / (rho * rho)) - 1.0).abs() < 1e-6);
+        assert_eq!(eos.internal_energy(998.0), 0.0);
     }
 }

@@ -56,12 +56,6 @@ impl<const D: usize> TankFrame<D> {
     pub fn body_acceleration(&self, _position: &SVector<f64, D>, _velocity: &SVector<f64, D>) -> SVector<f64, D> {
         self.gravity - self.translation
     }
-
-    /// Acceleration a point at rest in the tank has in the inertial frame, minus gravity:
-    /// what a rigidly moving liquid of unit mass pushes on the tank is the negative of this.
-    pub fn rigid_body_load(&self) -> SVector<f64, D> {
-        self.gravity - self.translation
-    }
 }
 
 #[cfg(test)]

@@ -87,7 +87,7 @@ pub fn build<const D: usize>(scene: &Scene, eos: &Tait) -> Particles<D> {
     let cell_volume = step.product();
     let fill = scene.fill.height;
     let column = scene.fill.column_length.unwrap_or(scene.tank.length);
-    let g_vertical = scene.gravity()[2];
+    let g_vertical = scene.gravity_at(0.0)[2];
     let rho0 = scene.fluid.density;
 
     let mut fluid: Vec<(SVector<f64, D>, f64, f64)> = Vec::new();

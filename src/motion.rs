@@ -17,6 +17,12 @@ pub fn acceleration(motion: &Motion, t: f64) -> Vector3<f64> {
     }
 }
 
+/// Gravity switched on smoothly over `duration` (Adami, Hu & Adams 2012, sec. 4.1):
+/// g(t)/g = (sin((t/T - 1/2) pi) + 1)/2, so a liquid released at rest settles without waves.
+pub fn gravity_ramp(t: f64, duration: f64) -> f64 {
+    if t >= duration { 1.0 } else { 0.5 * ((PI * (t / duration - 0.5)).sin() + 1.0) }
+}
+
 /// Smooth ramp 0 -> 1 over `duration`: (1 - cos(pi t / T)) / 2.
 fn ramp(t: f64, duration: f64) -> f64 {
     if t >= duration { 1.0 } else { 0.5 * (1.0 - (PI * t / duration).cos()) }

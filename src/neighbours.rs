@@ -13,6 +13,9 @@ pub struct CellGrid<const D: usize> {
     period_x: Option<f64>,
     support2: f64,
     cell_start: Vec<u32>,
+    /// Where each cell's particles at or above `first_wall` begin: within a cell the sort
+    /// keeps index order, so the fluid (low indices) comes first.
+    cell_walls: Vec<u32>,
     sorted: Vec<u32>,
     cell_of: Vec<u32>,
 }
@@ -33,7 +36,7 @@ impl<const D: usize> CellGrid<D> {
                 dims[a] = (((upper[a] - lower[a]) / support).floor() as usize).max(1);
             }
         }
-        Self { origin, cell_size, dims, period_x, support2: support * support, cell_start: Vec::new(), sorted: Vec::new(), cell_of: Vec::new() }
+        Self { origin, cell_size, dims, period_x, support2: support * support, cell_start: Vec::new(), cell_walls: Vec::new(), sorted: Vec::new(), cell_of: Vec::new() }
     }
 
     fn cell_coords(&self, x: &SVector<f64, D>) -> [usize; D] {
@@ -53,8 +56,9 @@ impl<const D: usize> CellGrid<D> {
         index
     }
 
-    /// Sorts the particles into cells (a stable counting sort; reuses its buffers).
-    pub fn build(&mut self, positions: &[SVector<f64, D>]) {
+    /// Sorts the particles into cells (a stable counting sort; reuses its buffers). Particles
+    /// from index `first_wall` on are walls, which `for_each_fluid_neighbour` skips.
+    pub fn build(&mut self, positions: &[SVector<f64, D>], first_wall: usize) {
         let n_cells: usize = self.dims.iter().product();
         self.cell_start.clear();
         self.cell_start.resize(n_cells + 1, 0);
@@ -70,9 +74,14 @@ impl<const D: usize> CellGrid<D> {
         self.sorted.clear();
         self.sorted.resize(positions.len(), 0);
         let mut next: Vec<u32> = self.cell_start[..n_cells].to_vec();
+        self.cell_walls.clear();
+        self.cell_walls.extend_from_slice(&self.cell_start[..n_cells]);
         for (i, &cell) in self.cell_of.iter().enumerate() {
             self.sorted[next[cell as usize] as usize] = i as u32;
             next[cell as usize] += 1;
+            if i < first_wall {
+                self.cell_walls[cell as usize] += 1;
+            }
         }
     }
 
@@ -80,12 +89,24 @@ impl<const D: usize> CellGrid<D> {
     /// x_ij = x - x_j taken to the nearest periodic image. The point itself is included when
     /// it is one of the particles (r = 0): callers skip j == i.
     #[inline]
-    pub fn for_each_neighbour(&self, positions: &[SVector<f64, D>], x: &SVector<f64, D>, mut visit: impl FnMut(usize, SVector<f64, D>, f64)) {
+    pub fn for_each_neighbour(&self, positions: &[SVector<f64, D>], x: &SVector<f64, D>, visit: impl FnMut(usize, SVector<f64, D>, f64)) {
+        self.visit_cells(positions, x, &self.cell_start[1..], visit);
+    }
+
+    /// As `for_each_neighbour`, over the fluid particles only.
+    #[inline]
+    pub fn for_each_fluid_neighbour(&self, positions: &[SVector<f64, D>], x: &SVector<f64, D>, visit: impl FnMut(usize, SVector<f64, D>, f64)) {
+        self.visit_cells(positions, x, &self.cell_walls, visit);
+    }
+
+    /// Visits each cell's particles from its start to `cell_end[cell]`.
+    #[inline]
+    fn visit_cells(&self, positions: &[SVector<f64, D>], x: &SVector<f64, D>, cell_end: &[u32], mut visit: impl FnMut(usize, SVector<f64, D>, f64)) {
         let centre = self.cell_coords(x);
         let mut offset = [-1i64; D];
         loop {
             if let Some((cell, shift)) = self.neighbour_cell(&centre, &offset) {
-                let (start, end) = (self.cell_start[cell] as usize, self.cell_start[cell + 1] as usize);
+                let (start, end) = (self.cell_start[cell] as usize, cell_end[cell] as usize);
                 for &j in &self.sorted[start..end] {
                     let j = j as usize;
                     let mut x_ij = x - positions[j];
@@ -157,12 +178,17 @@ mod tests {
         let points: Vec<Vector2<f64>> = (0..400).map(|k| Vector2::new((k * 37 % 101) as f64 * 0.0099, (k * 53 % 97) as f64 * 0.0103)).collect();
         for period in [None, Some(1.0)] {
             let mut grid = CellGrid::new(Vector2::new(0.0, 0.0), Vector2::new(1.0, 1.0), 0.15, period);
-            grid.build(&points);
+            grid.build(&points, 300);
             for x in points.iter().step_by(7) {
                 let mut found = Vec::new();
                 grid.for_each_neighbour(&points, x, |j, _, _| found.push(j));
                 found.sort();
-                assert_eq!(found, brute_force(&points, x, 0.15, period));
+                let expected = brute_force(&points, x, 0.15, period);
+                assert_eq!(found, expected);
+                let mut fluid = Vec::new();
+                grid.for_each_fluid_neighbour(&points, x, |j, _, _| fluid.push(j));
+                fluid.sort();
+                assert_eq!(fluid, expected.into_iter().filter(|&j| j < 300).collect::<Vec<_>>());
             }
         }
     }

@@ -67,6 +67,9 @@ pub struct Fluid {
     pub mach_factor: f64,
     /// Gravity in the tank frame [m/s^2].
     pub gravity: [f64; 3],
+    /// Gravity ramped in from 0 over this time [s] (0 = on from the start, with a hydrostatic
+    /// initial density).
+    pub gravity_ramp_time: f64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -185,7 +188,7 @@ impl Default for Fill {
 
 impl Default for Fluid {
     fn default() -> Self {
-        Self { density: 998.0, viscosity: 1.0e-6, sound_speed: None, expected_velocity: 0.0, mach_factor: 10.0, gravity: [0.0, 0.0, -9.81] }
+        Self { density: 998.0, viscosity: 1.0e-6, sound_speed: None, expected_velocity: 0.0, mach_factor: 10.0, gravity: [0.0, 0.0, -9.81], gravity_ramp_time: 0.0 }
     }
 }
 
@@ -193,7 +196,7 @@ impl Default for Numerics {
     fn default() -> Self {
         Self {
             dx: 2.0e-4,
-            h_over_dx: 1.5,
+            h_over_dx: 2.0,
             cfl: 0.25,
             force_factor: 0.25,
             viscous_factor: 0.125,
@@ -242,6 +245,11 @@ impl Scene {
 
     pub fn gravity(&self) -> Vector3<f64> {
         Vector3::from(self.fluid.gravity)
+    }
+
+    /// Gravity at time t, with the ramp of `fluid.gravity_ramp_time`.
+    pub fn gravity_at(&self, t: f64) -> Vector3<f64> {
+        self.gravity() * crate::motion::gravity_ramp(t, self.fluid.gravity_ramp_time)
     }
 
     pub fn smoothing_length(&self) -> f64 {
@@ -296,6 +304,7 @@ impl Scene {
         if self.fluid.gravity.iter().any(|g| !g.is_finite()) {
             return Err(invalid("fluid.gravity", format!("{:?}", self.fluid.gravity), "must be finite"));
         }
+        in_range("fluid.gravity_ramp_time", self.fluid.gravity_ramp_time, 0.0, f64::MAX)?;
         if !(self.sound_speed() > 0.0) {
             return Err(invalid("fluid.sound_speed", self.sound_speed(), "is 0 by the Mach rule (no gravity and no expected_velocity): give fluid.sound_speed"));
         }

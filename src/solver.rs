@@ -52,6 +52,7 @@ pub struct Config<const D: usize> {
     pub body_force: bool,
     pub wall_slip: WallSlip,
     pub gravity: Vector3<f64>,
+    pub gravity_ramp_time: f64,
     pub fixed_dt: Option<f64>,
     pub max_density_deviation: f64,
     pub tank_extent: SVector<f64, D>,
@@ -85,6 +86,7 @@ impl<const D: usize> Config<D> {
             body_force: scene.physics.body_force,
             wall_slip: scene.physics.wall_slip,
             gravity: scene.gravity(),
+            gravity_ramp_time: scene.fluid.gravity_ramp_time,
             fixed_dt: n.fixed_dt,
             max_density_deviation: n.max_density_deviation,
             tank_extent,
@@ -93,8 +95,13 @@ impl<const D: usize> Config<D> {
         }
     }
 
-    fn frame(&self, kinematics: &TankKinematics) -> TankFrame<D> {
-        let gravity = if self.body_force { self.gravity } else { Vector3::zeros() };
+    /// Gravity at time t, ramped in as the scene asks.
+    pub fn gravity_at(&self, t: f64) -> Vector3<f64> {
+        self.gravity * crate::motion::gravity_ramp(t, self.gravity_ramp_time)
+    }
+
+    fn frame(&self, kinematics: &TankKinematics, t: f64) -> TankFrame<D> {
+        let gravity = if self.body_force { self.gravity_at(t) } else { Vector3::zeros() };
         let kinematics = if self.body_force { *kinematics } else { TankKinematics::default() };
         TankFrame::new(&gravity, &kinematics)
     }
@@ -154,6 +161,9 @@ struct Scratch<const D: usize> {
     continuity_rate: Vec<f64>,
     renormalised: Vec<Renormalised<D>>,
     walls: Vec<WallState<D>>,
+    /// Per particle V = m/rho and P/rho^2, computed once per evaluation instead of per pair.
+    volume: Vec<f64>,
+    p_over_rho2: Vec<f64>,
     rates: Vec<Rates<D>>,
 }
 
@@ -184,6 +194,8 @@ impl<const D: usize> Solver<D> {
             continuity_rate: vec![0.0; nf],
             renormalised: vec![Renormalised::default(); nf],
             walls: Vec::with_capacity(n - nf),
+            volume: vec![0.0; n],
+            p_over_rho2: vec![0.0; n],
             rates: vec![Rates::default(); nf],
         };
         let state = State {
@@ -204,7 +216,7 @@ impl<const D: usize> Solver<D> {
         let Self { config, state, scratch, pool, .. } = &mut solver;
         pool.install(|| {
             scratch.velocities.clone_from(&state.particles.velocity);
-            evaluate(config, state, scratch, &kinematics);
+            evaluate(config, state, scratch, &kinematics, 0.0);
         });
         state.diffusion_previous.clone_from(&state.diffusion);
         state.limits = limits(config, state);
@@ -274,7 +286,7 @@ impl<const D: usize> Solver<D> {
                 .par_iter_mut()
                 .zip(scratch.predicted_velocity.par_iter().zip(trial.acceleration.par_iter()))
                 .for_each(|(u, (u_p, a))| *u = nm.evaluation_velocity(u_p, a, dt));
-            evaluate(config, trial, scratch, kinematics);
+            evaluate(config, trial, scratch, kinematics, t_new);
             correct(config, trial, scratch, dt);
             check_finite(trial)
         })
@@ -306,7 +318,7 @@ fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &mut
     scratch.positions.clone_from(&p.position);
     scratch.positions[..nf].par_iter_mut().zip(scratch.predicted_velocity.par_iter()).for_each(|(x, u_p)| *x = nm.midpoint(x, u_p, dt));
     wrap_periodic(config, &mut scratch.positions[..nf]);
-    scratch.grid.build(&scratch.positions);
+    scratch.grid.build(&scratch.positions, nf);
 
     let (kernel, grid, mid, u_p) = (&config.kernel, &scratch.grid, &scratch.positions, &scratch.predicted_velocity);
     let mass = &p.mass;
@@ -394,13 +406,13 @@ fn limits<const D: usize>(config: &Config<D>, state: &State<D>) -> Limits {
 /// The force evaluation at the state's positions and densities, with `scratch.velocities` as
 /// the velocities of velocity-dependent terms: walls, renormalisation, then accelerations,
 /// density diffusion and the loads on the tank.
-fn evaluate<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &mut Scratch<D>, kinematics: &TankKinematics) {
-    let frame = config.frame(kinematics);
+fn evaluate<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &mut Scratch<D>, kinematics: &TankKinematics, t: f64) {
+    let frame = config.frame(kinematics, t);
     let p = &mut state.particles;
     let nf = p.n_fluid;
     let eos = config.eos;
     p.pressure[..nf].par_iter_mut().zip(p.density[..nf].par_iter()).for_each(|(pr, rho)| *pr = eos.pressure(*rho));
-    scratch.grid.build(&p.position);
+    scratch.grid.build(&p.position, nf);
     let (kernel, grid) = (&config.kernel, &scratch.grid);
 
     let velocities = &scratch.velocities;
@@ -410,10 +422,8 @@ fn evaluate<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &
         .map(|w| {
             let mut sums = WallSums::default();
             let x_w = &pr.position[w];
-            grid.for_each_neighbour(&pr.position, x_w, |f, x_wf, r| {
-                if f < nf {
-                    sums.add(kernel.value(r), pr.pressure[f], pr.density[f], &x_wf, &velocities[f]);
-                }
+            grid.for_each_fluid_neighbour(&pr.position, x_w, |f, x_wf, r| {
+                sums.add(kernel.value(r), pr.pressure[f], pr.density[f], &x_wf, &velocities[f]);
             });
             sums.finish(&frame.body_acceleration(x_w, &SVector::zeros()), &eos, config.wall_slip)
         })
@@ -425,12 +435,17 @@ fn evaluate<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &
     }
 
     let pr: &Particles<D> = p;
+    scratch.volume.par_iter_mut().zip(scratch.p_over_rho2.par_iter_mut()).enumerate().for_each(|(j, (v, q))| {
+        *v = pr.volume(j);
+        *q = pr.pressure[j] / (pr.density[j] * pr.density[j]);
+    });
+    let (volume, p_over_rho2) = (&scratch.volume, &scratch.p_over_rho2);
     if config.density_diffusion == DensityDiffusion::Renormalised {
         scratch.renormalised.par_iter_mut().enumerate().for_each(|(i, out)| {
             let mut sums = renormalisation::Sums::default();
-            grid.for_each_neighbour(&pr.position, &pr.position[i], |j, x_ij, r| {
-                if j != i && j < nf {
-                    sums.add(&x_ij, kernel.gradient_factor(r), pr.volume(j), pr.density[i], pr.density[j]);
+            grid.for_each_fluid_neighbour(&pr.position, &pr.position[i], |j, x_ij, r| {
+                if j != i {
+                    sums.add(&x_ij, kernel.gradient_factor(r), volume[j], pr.density[i], pr.density[j]);
                 }
             });
             *out = renormalisation::finish(&sums);
@@ -442,7 +457,7 @@ fn evaluate<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &
     let reference = config.reference_point;
     scratch.rates.par_iter_mut().enumerate().for_each(|(i, out)| {
         let (x_i, u_i, rho_i) = (&pr.position[i], &velocities[i], pr.density[i]);
-        let p_over_rho2_i = pr.pressure[i] / (rho_i * rho_i);
+        let p_over_rho2_i = p_over_rho2[i];
         let mut rates = Rates::default();
         grid.for_each_neighbour(&pr.position, x_i, |j, x_ij, r| {
             if j == i {
@@ -454,7 +469,7 @@ fn evaluate<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &
             let grad = x_ij * f;
             let mut acc = SVector::<f64, D>::zeros();
             if config.pressure {
-                acc += grad * momentum::pressure_coefficient(m_j, p_over_rho2_i, pr.pressure[j] / (rho_j * rho_j));
+                acc += grad * momentum::pressure_coefficient(m_j, p_over_rho2_i, p_over_rho2[j]);
             }
             if config.artificial_viscosity {
                 let u_ij = if is_wall { *u_i } else { u_i - velocities[j] };
@@ -475,7 +490,7 @@ fn evaluate<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &
                     _ => (&zero, &zero),
                 };
                 let psi = continuity::psi(config.density_diffusion, rho_i, rho_j, g_i, g_j, &x_ij);
-                rates.diffusion += continuity::diffusion_pair(psi, f, pr.volume(j));
+                rates.diffusion += continuity::diffusion_pair(psi, f, volume[j]);
             }
             rates.acceleration += acc;
         });

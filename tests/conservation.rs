@@ -1,0 +1,116 @@
+//! Validation 6: conservation and robustness. Momentum and energy of a tank left alone, the
+//! wall force against the momentum balance, the order of the time integration, and results
+//! that do not depend on the thread count.
+
+mod common;
+use slosh::frame::to_solver;
+use slosh::scene::{Motion, Scene};
+use slosh::solver::Solver;
+
+const G: f64 = 9.81;
+
+fn tank() -> Scene {
+    let mut s = Scene::default();
+    s.tank.length = 0.2;
+    s.tank.height = 0.2;
+    s.tank.width = 1.0;
+    s.fill.height = 0.1;
+    s.numerics.dx = 0.01;
+    s.fluid.viscosity = 0.0;
+    s.output.interval = 0.02;
+    s
+}
+
+/// Kinetic + gravitational + internal (Tait) energy of the liquid, per unit width.
+fn total_energy(s: &Solver<2>) -> f64 {
+    let p = &s.state().particles;
+    let eos = s.config().eos;
+    p.fluid()
+        .map(|i| p.mass[i] * (0.5 * p.velocity[i].norm_squared() + G * p.position[i][1] + eos.internal_energy(p.density[i])))
+        .sum()
+}
+
+#[test]
+fn a_tank_left_alone_keeps_zero_momentum_and_does_not_gain_energy() {
+    let mut scene = tank();
+    scene.motion = Motion::FreeDecay { amplitude: 0.005 };
+    scene.output.end_time = 1.0;
+    let samples = common::sample::<2, _>(&scene, |s| {
+        let p = &s.state().particles;
+        let momentum_x: f64 = p.fluid().map(|i| p.mass[i] * p.velocity[i][0]).sum();
+        let mass: f64 = p.fluid().map(|i| p.mass[i]).sum();
+        (momentum_x, mass, total_energy(s))
+    });
+    let (_, mass, e0) = samples[0];
+    // Linear wave energy rho g A^2 L / 4 per unit width: the scale energy errors are judged on.
+    let wave_energy = scene.fluid.density * G * 0.005f64.powi(2) * scene.tank.length / 4.0;
+    let worst_gain = samples.iter().map(|s| s.2 - e0).fold(f64::MIN, f64::max);
+    eprintln!("left alone: largest energy gain {:.3e} of the wave energy", worst_gain / wave_energy);
+    assert!(worst_gain <= 1e-3 * wave_energy, "energy grew by {worst_gain} J/m against a wave energy of {wave_energy}");
+    // Momentum along x of a sloshing liquid in a closed tank is bounded by the wave's,
+    // M omega A; at rest it must stay at round-off.
+    let mut rest = tank();
+    rest.output.end_time = 0.5;
+    let at_rest = common::sample::<2, _>(&rest, |s| {
+        let p = &s.state().particles;
+        p.fluid().map(|i| p.mass[i] * p.velocity[i][0]).sum::<f64>()
+    });
+    let scale = mass * (G * rest.fill.height).sqrt();
+    let worst = at_rest.iter().map(|m| m.abs()).fold(0.0, f64::max);
+    eprintln!("at rest: largest |momentum_x| {:.3e} of M sqrt(gH)", worst / scale);
+    assert!(worst < 1e-12 * scale);
+}
+
+#[test]
+fn wall_force_equals_the_momentum_balance() {
+    let mut scene = tank();
+    scene.motion = Motion::Harmonic { amplitude: 0.01, frequency: 1.5, direction: [1.0, 0.0, 0.3], ramp_time: 0.2 };
+    scene.output.end_time = 0.6;
+    let checks = common::sample::<2, _>(&scene, |s| {
+        let state = s.state();
+        let p = &state.particles;
+        let body = to_solver::<2>(&(s.config().gravity - state.kinematics.acceleration));
+        let balance: nalgebra::Vector2<f64> = p.fluid().map(|i| (body - state.acceleration[i]) * p.mass[i]).sum();
+        let wall = to_solver::<2>(&state.loads.force);
+        ((wall - balance).norm(), balance.norm())
+    });
+    for (error, scale) in checks {
+        assert!(error <= 1e-10 * scale, "wall force differs from sum m (g - a_abs) by {error} of {scale}");
+    }
+}
+
+#[test]
+fn halving_the_step_quarters_the_error() {
+    let mut scene = tank();
+    scene.motion = Motion::FreeDecay { amplitude: 0.005 };
+    scene.output.interval = 0.05;
+    scene.output.end_time = 0.05;
+    let end_state = |dt: f64| {
+        let mut s = scene.clone();
+        s.numerics.fixed_dt = Some(dt);
+        let last = common::sample::<2, _>(&s, |solver| solver.state().particles.clone()).pop().unwrap();
+        last
+    };
+    let dt = 2.0e-4;
+    let reference = end_state(dt / 8.0);
+    let error = |dt: f64| {
+        let p = end_state(dt);
+        p.fluid().map(|i| (p.position[i] - reference.position[i]).norm_squared()).sum::<f64>().sqrt()
+    };
+    let (e1, e2, e3) = (error(dt), error(dt / 2.0), error(dt / 4.0));
+    eprintln!("time-step errors {e1:.3e} {e2:.3e} {e3:.3e}: ratios {:.2} {:.2}", e1 / e2, e2 / e3);
+    assert!(e1 / e2 > 3.5 && e2 / e3 > 3.5, "ratios {} {}", e1 / e2, e2 / e3);
+}
+
+#[test]
+fn one_and_two_threads_give_identical_time_series() {
+    let mut scene = tank();
+    scene.motion = Motion::Harmonic { amplitude: 0.01, frequency: 2.0, direction: [1.0, 0.0, 0.0], ramp_time: 0.1 };
+    scene.output.end_time = 0.3;
+    let run = |threads: usize| {
+        let mut s = scene.clone();
+        s.numerics.threads = threads;
+        common::run(&s)
+    };
+    assert_eq!(run(1), run(2));
+}

@@ -1,0 +1,93 @@
+//! Validation 6 (delta-SPH): on a regular lattice away from walls the renormalised diffusion
+//! term of Antuono et al. (2010) vanishes for a linear density field and damps a bump.
+
+use nalgebra::Vector2;
+use slosh::continuity;
+use slosh::kernel::WendlandC2;
+use slosh::renormalisation::{self, Renormalised, Sums};
+use slosh::scene::DensityDiffusion;
+
+const N: i64 = 25;
+const DX: f64 = 1e-3;
+
+struct Lattice {
+    x: Vec<Vector2<f64>>,
+    rho: Vec<f64>,
+    volume: f64,
+    kernel: WendlandC2<2>,
+}
+
+fn lattice(density: impl Fn(&Vector2<f64>) -> f64) -> Lattice {
+    let x: Vec<Vector2<f64>> = (0..N * N).map(|k| Vector2::new((k % N) as f64 * DX, (k / N) as f64 * DX)).collect();
+    let rho = x.iter().map(&density).collect();
+    Lattice { x, rho, volume: DX * DX, kernel: WendlandC2::new(2.0 * DX) }
+}
+
+impl Lattice {
+    fn neighbours(&self, i: usize) -> impl Iterator<Item = (usize, Vector2<f64>, f64)> + '_ {
+        (0..self.x.len()).filter(move |&j| j != i).filter_map(move |j| {
+            let x_ij = self.x[i] - self.x[j];
+            let r = x_ij.norm();
+            (r < self.kernel.support()).then_some((j, x_ij, r))
+        })
+    }
+
+    fn renormalised(&self, i: usize) -> Renormalised<2> {
+        let mut sums = Sums::default();
+        for (j, x_ij, r) in self.neighbours(i) {
+            sums.add(&x_ij, self.kernel.gradient_factor(r), self.volume, self.rho[i], self.rho[j]);
+        }
+        renormalisation::finish(&sums)
+    }
+
+    /// D_i of eq. 19 (Antuono's form) at particle i.
+    fn diffusion(&self, i: usize, mode: DensityDiffusion) -> f64 {
+        let grad_i = self.renormalised(i).density_gradient;
+        self.neighbours(i)
+            .map(|(j, x_ij, r)| {
+                let psi = continuity::psi(mode, self.rho[i], self.rho[j], &grad_i, &self.renormalised(j).density_gradient, &x_ij);
+                continuity::diffusion_pair(psi, self.kernel.gradient_factor(r), self.volume)
+            })
+            .sum()
+    }
+
+    /// Particles whose support and whose neighbours' supports lie inside the lattice.
+    fn interior(&self) -> impl Iterator<Item = usize> + '_ {
+        let margin = 2.0 * self.kernel.support();
+        let extent = (N - 1) as f64 * DX;
+        (0..self.x.len()).filter(move |&i| self.x[i].iter().all(|&c| c >= margin - 1e-12 && c <= extent - margin + 1e-12))
+    }
+}
+
+#[test]
+fn renormalised_diffusion_vanishes_for_a_linear_field() {
+    let lat = lattice(|x| 1000.0 * (1.0 + 3.0 * x.x - 2.0 * x.y));
+    let scale = 1000.0 * 3.0 * DX / (DX * DX);
+    for i in lat.interior() {
+        let d = lat.diffusion(i, DensityDiffusion::Renormalised);
+        assert!(d.abs() < 1e-9 * scale, "D = {d} at {:?}", lat.x[i]);
+        let g = lat.renormalised(i).density_gradient;
+        assert!((g - Vector2::new(3000.0, -2000.0)).norm() < 1e-8 * 3000.0, "gradient {g:?}");
+    }
+    // At a truncated support (a free surface) the renormalised gradients stay exact, so the
+    // renormalised term still vanishes; the plain form of Molteni & Colagrossi does not, which
+    // is why it disturbs a hydrostatic column.
+    let edge = (N / 2) as usize;
+    let renormalised = lat.diffusion(edge, DensityDiffusion::Renormalised);
+    let plain = lat.diffusion(edge, DensityDiffusion::Plain);
+    assert!(renormalised.abs() < 1e-9 * scale, "renormalised D at the edge = {renormalised}");
+    assert!(plain.abs() > 1e-3 * scale, "plain D at the edge = {plain}");
+}
+
+#[test]
+fn diffusion_damps_a_density_bump() {
+    let centre = Vector2::new(12.0 * DX, 12.0 * DX);
+    let lat = lattice(|x| 1000.0 + 5.0 * (-(x - centre).norm_squared() / (3.0 * DX).powi(2)).exp());
+    let interior: Vec<usize> = lat.interior().collect();
+    let peak = interior.iter().copied().find(|&i| (lat.x[i] - centre).norm() < 1e-12).unwrap();
+    for mode in [DensityDiffusion::Renormalised, DensityDiffusion::Plain] {
+        assert!(lat.diffusion(peak, mode) < 0.0, "{mode:?} must lower the peak");
+        let variance_rate: f64 = interior.iter().map(|&i| (lat.rho[i] - 1000.0) * lat.diffusion(i, mode)).sum();
+        assert!(variance_rate < 0.0, "{mode:?} must shrink the bump's variance");
+    }
+}
