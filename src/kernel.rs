@@ -67,35 +67,29 @@ impl<const D: usize> WendlandC2<D> {
 mod tests {
     use super::*;
 
-    /// Sum of W over a lattice of spacing dx approximates the integral of W, which is 1.
-    fn lattice_sum<const D: usize>(h_over_dx: f64) -> f64 {
-        let dx = 1.0;
-        let k = WendlandC2::<D>::new(h_over_dx * dx);
-        let n = (2.0 * h_over_dx).ceil() as i64 + 1;
-        let mut sum = 0.0;
-        let mut idx = [-n; D];
-        loop {
-            let r = idx.iter().map(|&i| (i as f64 * dx).powi(2)).sum::<f64>().sqrt();
-            sum += k.value(r) * dx.powi(D as i32);
-            let mut d = 0;
-            while d < D {
-                idx[d] += 1;
-                if idx[d] <= n {
-                    break;
-                }
-                idx[d] = -n;
-                d += 1;
-            }
-            if d == D {
-                return sum;
-            }
-        }
+    /// Integral of W over its support, by Simpson's rule in the radius.
+    fn integral<const D: usize>(h: f64) -> f64 {
+        let k = WendlandC2::<D>::new(h);
+        let n = 2000;
+        let dr = k.support() / n as f64;
+        let shell = |r: f64| if D == 2 { 2.0 * PI * r } else { 4.0 * PI * r * r };
+        (0..=n)
+            .map(|m| {
+                let r = m as f64 * dr;
+                let weight = if m == 0 || m == n { 1.0 } else if m % 2 == 1 { 4.0 } else { 2.0 };
+                weight * k.value(r) * shell(r)
+            })
+            .sum::<f64>()
+            * dr
+            / 3.0
     }
 
     #[test]
     fn kernel_is_normalised_in_2d_and_3d() {
-        assert!((lattice_sum::<2>(2.0) - 1.0).abs() < 1e-3);
-        assert!((lattice_sum::<3>(2.0) - 1.0).abs() < 1e-3);
+        for h in [1e-3, 0.7] {
+            assert!((integral::<2>(h) - 1.0).abs() < 1e-10);
+            assert!((integral::<3>(h) - 1.0).abs() < 1e-10);
+        }
     }
 
     #[test]

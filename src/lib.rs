@@ -23,3 +23,6 @@ pub mod diagnostics;
 pub mod output;
 pub mod run;
 pub mod simulation;
+pub mod analysis;
+pub mod reference;
+pub mod bench;

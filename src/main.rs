@@ -24,13 +24,33 @@ enum Command {
         /// Override numerics.threads.
         #[arg(long)]
         threads: Option<usize>,
+        /// Override output.end_time [s].
+        #[arg(long)]
+        end_time: Option<f64>,
+    },
+    /// Time the solver on a 2D dam break (about 20k particles) and a 3D tank (about 100k) and
+    /// print a markdown table of particle-steps and neighbour interactions per second.
+    Bench {
+        /// Thread counts to measure.
+        #[arg(long, value_delimiter = ',', default_values_t = [1, 2])]
+        threads: Vec<usize>,
+        /// Steps per timed run.
+        #[arg(long, default_value_t = 20)]
+        steps: u64,
+        /// Timed runs per row; the table gives their median.
+        #[arg(long, default_value_t = 5)]
+        repeats: usize,
     },
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { scene, out, threads } => run_command(&scene, out, threads),
+        Command::Run { scene, out, threads, end_time } => run_command(&scene, out, threads, end_time),
+        Command::Bench { threads, steps, repeats } => {
+            bench_command(&threads, steps, repeats);
+            Ok(())
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -41,10 +61,14 @@ fn main() -> ExitCode {
     }
 }
 
-fn run_command(path: &PathBuf, out: PathBuf, threads: Option<usize>) -> Result<(), String> {
+fn run_command(path: &PathBuf, out: PathBuf, threads: Option<usize>, end_time: Option<f64>) -> Result<(), String> {
     let mut scene = Scene::from_file(path).map_err(|e| e.to_string())?;
     if let Some(t) = threads {
         scene.numerics.threads = t;
+    }
+    if let Some(t) = end_time {
+        scene.output.end_time = t;
+        scene.validate().map_err(|e| e.to_string())?;
     }
     eprintln!(
         "slosh: {}D, dx = {} m, h = {} m, c0 = {} m/s{}",
@@ -77,4 +101,25 @@ fn run_command(path: &PathBuf, out: PathBuf, threads: Option<usize>) -> Result<(
         out.join("timeseries.csv").display()
     );
     Ok(())
+}
+
+fn bench_command(threads: &[usize], steps: u64, repeats: usize) {
+    println!("| case | threads | fluid | walls | ms/step | M particle-steps/s | M interactions/s | bytes/particle |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- |");
+    for case in slosh::bench::cases() {
+        for &t in threads {
+            let m = slosh::bench::measure(&case, t, steps, repeats);
+            println!(
+                "| {} | {} | {} | {} | {:.2} | {:.3} | {:.1} | {:.0} |",
+                m.case,
+                m.threads,
+                m.fluid,
+                m.walls,
+                1e3 * m.seconds_per_step,
+                1e-6 * m.particle_steps_per_second(),
+                1e-6 * m.interactions_per_second(),
+                m.bytes_per_particle
+            );
+        }
+    }
 }

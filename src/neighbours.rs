@@ -56,6 +56,11 @@ impl<const D: usize> CellGrid<D> {
         index
     }
 
+    /// Heap held by the grid [bytes].
+    pub fn memory_bytes(&self) -> usize {
+        4 * (self.cell_start.capacity() + self.cell_walls.capacity() + self.sorted.capacity() + self.cell_of.capacity())
+    }
+
     /// Sorts the particles into cells (a stable counting sort; reuses its buffers). Particles
     /// from index `first_wall` on are walls, which `for_each_fluid_neighbour` skips.
     pub fn build(&mut self, positions: &[SVector<f64, D>], first_wall: usize) {

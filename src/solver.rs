@@ -241,6 +241,54 @@ impl<const D: usize> Solver<D> {
         self.state.time
     }
 
+    /// Neighbour pairs one step visits within the kernel support: (fluid with any particle, as
+    /// in the mid-step and force passes; fluid with fluid, as in renormalisation; wall with fluid,
+    /// as in the wall extrapolation).
+    pub fn interaction_counts(&self) -> (usize, usize, usize) {
+        let p = &self.state.particles;
+        let (lower, upper) = bounding_box(&p.position);
+        let support = self.config.kernel.support();
+        let margin = SVector::<f64, D>::repeat(support);
+        let mut grid = CellGrid::new(lower - margin, upper + margin, support, self.config.periodic_x);
+        grid.build(&p.position, p.n_fluid);
+        let count = |range: std::ops::Range<usize>, fluid_only: bool| -> usize {
+            range
+                .into_par_iter()
+                .map(|i| {
+                    let mut n = 0;
+                    let visit = |j: usize, _: SVector<f64, D>, _: f64| n += usize::from(j != i);
+                    if fluid_only { grid.for_each_fluid_neighbour(&p.position, &p.position[i], visit) } else { grid.for_each_neighbour(&p.position, &p.position[i], visit) }
+                    n
+                })
+                .sum()
+        };
+        self.pool.install(|| (count(p.fluid(), false), count(p.fluid(), true), count(p.walls(), true)))
+    }
+
+    /// Heap the solver holds: both copies of the state, the scratch buffers and the cells.
+    pub fn memory_bytes(&self) -> usize {
+        fn bytes<T>(v: &Vec<T>) -> usize {
+            v.capacity() * std::mem::size_of::<T>()
+        }
+        let state = |s: &State<D>| {
+            let p = &s.particles;
+            bytes(&p.position) + bytes(&p.velocity) + bytes(&p.density) + bytes(&p.pressure) + bytes(&p.mass) + bytes(&s.acceleration) + bytes(&s.diffusion) + bytes(&s.diffusion_previous)
+        };
+        let s = &self.scratch;
+        state(&self.state)
+            + state(&self.trial)
+            + s.grid.memory_bytes()
+            + bytes(&s.positions)
+            + bytes(&s.velocities)
+            + bytes(&s.predicted_velocity)
+            + bytes(&s.continuity_rate)
+            + bytes(&s.renormalised)
+            + bytes(&s.walls)
+            + bytes(&s.volume)
+            + bytes(&s.p_over_rho2)
+            + bytes(&s.rates)
+    }
+
     /// The step the stability limits allow now.
     pub fn stable_dt(&self) -> (f64, Limit) {
         match self.config.fixed_dt {

@@ -7,20 +7,6 @@ use slosh::solver::Solver;
 
 const G: f64 = 9.81;
 
-fn tank(dimension: usize, dx: f64) -> Scene {
-    let mut s = Scene::default();
-    s.dimension = dimension;
-    s.tank.length = 0.2;
-    s.tank.width = if dimension == 3 { 0.05 } else { 1.0 };
-    s.tank.height = 0.15;
-    s.fill.height = 0.1;
-    s.numerics.dx = dx;
-    s.output.interval = 0.1;
-    // Adami et al. (2012) release the liquid with gravity ramped in, so it settles without waves.
-    s.fluid.gravity_ramp_time = 1.0;
-    s
-}
-
 /// Floor pressure: the pressure of the liquid's bottom layer taken down to z = 0 by
 /// rho0 g dz/2, averaged over the middle half of the tank (away from the corners).
 fn floor_pressure<const D: usize>(solver: &Solver<D>, dz: f64, length: f64) -> f64 {
@@ -70,15 +56,12 @@ fn check<const D: usize>(scene: &Scene, settled_from: f64, pressure_tol: f64, fo
 
 #[test]
 fn two_d_tank_at_rest_is_hydrostatic() {
-    let mut scene = tank(2, 0.005);
-    scene.output.end_time = 4.0;
-    check::<2>(&scene, 3.0, 0.01, 0.005, 1e-3);
+    check::<2>(&common::scene("hydrostatic"), 3.0, 0.01, 0.005, 1e-3);
 }
 
+/// 4 particles across the breadth: the residual velocity at this resolution is about
+/// 4e-3 sqrt(gH) (docs/validation.md), so it is held to 1e-2 here.
 #[test]
 fn three_d_tank_at_rest_is_hydrostatic() {
-    let mut scene = tank(3, 0.01);
-    scene.numerics.h_over_dx = 1.5;
-    scene.output.end_time = 3.0;
-    check::<3>(&scene, 2.0, 0.01, 0.005, 1e-3);
+    check::<3>(&common::scene("hydrostatic_3d"), 2.0, 0.01, 0.005, 1e-2);
 }

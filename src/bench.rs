@@ -1,0 +1,103 @@
+//! Throughput benchmark: particle-steps and neighbour interactions per second on a 2D dam break
+//! and a 3D sloshing tank, median of repeated runs.
+
+use crate::run::prescribed;
+use crate::scene::{Motion, Scene};
+use crate::solver::Solver;
+use std::time::Instant;
+
+/// A benchmark case: a scene and its name.
+pub struct Case {
+    pub name: &'static str,
+    pub scene: Scene,
+}
+
+/// The 2D dam break of Martin & Moyce with about 20k liquid particles.
+pub fn dam_break_2d() -> Scene {
+    let a = 0.05715;
+    let mut s = Scene::default();
+    s.tank.length = 5.0 * a;
+    s.tank.height = 3.0 * a;
+    s.tank.width = 1.0;
+    s.fill.height = 2.0 * a;
+    s.fill.column_length = Some(a);
+    s.fluid.expected_velocity = 2.0 * (9.81 * 2.0 * a).sqrt();
+    s.numerics.dx = a / 100.0;
+    s.numerics.alpha = 0.02;
+    s
+}
+
+/// A 3D tank in surge, about 100k particles with walls.
+pub fn sloshing_tank_3d() -> Scene {
+    let mut s = Scene::default();
+    s.dimension = 3;
+    s.tank.length = 0.2;
+    s.tank.width = 0.1;
+    s.tank.height = 0.12;
+    s.fill.height = 0.06;
+    s.numerics.dx = 0.0028;
+    s.numerics.h_over_dx = 1.5;
+    s.motion = Motion::Harmonic { amplitude: 0.005, frequency: 1.0, direction: [1.0, 0.0, 0.0], ramp_time: 0.5 };
+    s
+}
+
+pub fn cases() -> Vec<Case> {
+    vec![Case { name: "2D dam break", scene: dam_break_2d() }, Case { name: "3D sloshing tank", scene: sloshing_tank_3d() }]
+}
+
+/// One row of the benchmark table.
+#[derive(Clone, Debug)]
+pub struct Measurement {
+    pub case: &'static str,
+    pub threads: usize,
+    pub fluid: usize,
+    pub walls: usize,
+    pub steps: u64,
+    /// Median wall time of one step [s].
+    pub seconds_per_step: f64,
+    /// Pair visits within the support in one step, all passes together.
+    pub interactions_per_step: usize,
+    /// Heap the solver holds, per particle (liquid and wall).
+    pub bytes_per_particle: f64,
+}
+
+impl Measurement {
+    /// Liquid particles advanced per second (each step evaluates their forces once).
+    pub fn particle_steps_per_second(&self) -> f64 {
+        self.fluid as f64 / self.seconds_per_step
+    }
+
+    pub fn interactions_per_second(&self) -> f64 {
+        self.interactions_per_step as f64 / self.seconds_per_step
+    }
+}
+
+fn run_steps<const D: usize>(scene: &Scene, steps: u64, repeats: usize) -> (usize, usize, Vec<f64>, usize, f64) {
+    let kinematics = prescribed(scene);
+    let mut solver = Solver::<D>::new(scene, kinematics(0.0)).expect("benchmark scene starts");
+    let (fluid_all, fluid_fluid, wall_fluid) = solver.interaction_counts();
+    let p = &solver.state().particles;
+    let (fluid, walls) = (p.n_fluid, p.len() - p.n_fluid);
+    let bytes = solver.memory_bytes() as f64 / p.len() as f64;
+    let mut times = Vec::new();
+    for _ in 0..repeats {
+        let start = Instant::now();
+        let t0 = solver.time();
+        let (dt, _) = solver.stable_dt();
+        solver.advance_to(t0 + dt * steps as f64, &kinematics).expect("benchmark steps stay stable");
+        times.push(start.elapsed().as_secs_f64() / steps as f64);
+    }
+    (fluid, walls, times, 2 * fluid_all + fluid_fluid + wall_fluid, bytes)
+}
+
+/// Times `steps` steps `repeats` times for each thread count and case.
+pub fn measure(case: &Case, threads: usize, steps: u64, repeats: usize) -> Measurement {
+    let mut scene = case.scene.clone();
+    scene.numerics.threads = threads;
+    let (fluid, walls, mut times, interactions, bytes) = match scene.dimension {
+        2 => run_steps::<2>(&scene, steps, repeats),
+        _ => run_steps::<3>(&scene, steps, repeats),
+    };
+    times.sort_by(f64::total_cmp);
+    Measurement { case: case.name, threads, fluid, walls, steps, seconds_per_step: times[times.len() / 2], interactions_per_step: interactions, bytes_per_particle: bytes }
+}

@@ -1,0 +1,83 @@
+//! Analytic solutions and experimental data the validation compares against
+//! (shared/reference/analytic.md, shared/reference/dam_break.md).
+
+use std::f64::consts::PI;
+
+/// omega_n of the n-th linear sloshing mode, free contact line (mode shape cos(n pi x / L)):
+/// omega_n^2 = (g k + sigma k^3 / rho) tanh(k h), k = n pi / L.
+pub fn sloshing_frequency(n: usize, length: f64, depth: f64, g: f64, sigma_over_rho: f64) -> f64 {
+    let k = n as f64 * PI / length;
+    ((g * k + sigma_over_rho * k.powi(3)) * (k * depth).tanh()).sqrt()
+}
+
+/// m_n / m_liq = 8 tanh(k_n h) / (k_n^3 L^2 h) for odd n (even modes give no net force).
+pub fn sloshing_mass_fraction(n: usize, length: f64, depth: f64) -> f64 {
+    if n % 2 == 0 {
+        return 0.0;
+    }
+    let k = n as f64 * PI / length;
+    8.0 * (k * depth).tanh() / (k.powi(3) * length * length * depth)
+}
+
+/// Amplitude of the horizontal force under surge x = X sin(Omega t) from linear potential
+/// theory, undamped: X Omega^2 [m_liq + sum_{n odd} m_n Omega^2 / (omega_n^2 - Omega^2)].
+/// Returns (total, sloshing part).
+pub fn surge_force_amplitude(length: f64, depth: f64, g: f64, liquid_mass: f64, displacement: f64, omega: f64) -> (f64, f64) {
+    let sloshing: f64 = (1..400)
+        .step_by(2)
+        .map(|n| {
+            let w_n = sloshing_frequency(n, length, depth, g, 0.0);
+            liquid_mass * sloshing_mass_fraction(n, length, depth) * omega * omega / (w_n * w_n - omega * omega)
+        })
+        .sum();
+    let acceleration = displacement * omega * omega;
+    (acceleration * (liquid_mass + sloshing), acceleration * sloshing)
+}
+
+/// Body-force-driven Poiseuille flow between plates y = 0 and y = L from rest
+/// (Morris, Fox & Zhu 1997, eq. 22).
+pub fn poiseuille_velocity(y: f64, t: f64, width: f64, nu: f64, force: f64) -> f64 {
+    let l = width;
+    let steady = force / (2.0 * nu) * y * (l - y);
+    let transient: f64 = (0..400)
+        .map(|n| {
+            let m = (2 * n + 1) as f64;
+            4.0 * force * l * l / (nu * PI.powi(3) * m.powi(3)) * (m * PI * y / l).sin() * (-(m * m) * PI * PI * nu * t / (l * l)).exp()
+        })
+        .sum();
+    steady - transient
+}
+
+/// Surge front (T, Z) of Martin & Moyce (1952), n^2 = 2, a = 2.25 in (Phil. Trans. R. Soc. A 244,
+/// Fig. 3); Z = z/a, T = t sqrt(2 g / a).
+pub const MARTIN_MOYCE_2_25_IN: [(f64, f64); 9] = [
+    (0.832, 1.217),
+    (1.219, 1.474),
+    (1.997, 2.292),
+    (2.547, 2.995),
+    (3.345, 4.134),
+    (4.034, 4.944),
+    (4.418, 5.881),
+    (5.091, 6.980),
+    (5.685, 7.945),
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn matches_the_tabulated_tank_lengths() {
+        // analytic.md: water, f1 = 10 Hz, h/L = 0.5 -> L = 11.29 mm with capillarity, 7.16 mm without.
+        let f = |l: f64, s: f64| sloshing_frequency(1, l, 0.5 * l, 9.81, s) / (2.0 * PI);
+        assert!((f(11.29e-3, 0.0728 / 998.0) - 10.0).abs() < 0.01);
+        assert!((f(7.16e-3, 0.0) - 10.0).abs() < 0.01);
+    }
+
+    #[test]
+    fn poiseuille_starts_at_rest_and_reaches_the_parabola() {
+        let (l, nu, f) = (1e-3, 1e-6, 2e-4);
+        assert!(poiseuille_velocity(0.5 * l, 0.0, l, nu, f).abs() < 1e-6 * 2.5e-5);
+        assert!((poiseuille_velocity(0.5 * l, 10.0, l, nu, f) - 2.5e-5).abs() < 1e-12);
+    }
+}
