@@ -26,3 +26,4 @@ pub mod simulation;
 pub mod analysis;
 pub mod reference;
 pub mod bench;
+pub mod validation;

@@ -2,10 +2,10 @@
 //! wall force against the momentum balance, the order of the time integration, and results
 //! that do not depend on the thread count.
 
-mod common;
 use slosh::frame::to_solver;
 use slosh::scene::{Motion, Scene};
 use slosh::solver::Solver;
+use slosh::validation::sample;
 
 const G: f64 = 9.81;
 
@@ -35,12 +35,13 @@ fn a_tank_left_alone_keeps_zero_momentum_and_does_not_gain_energy() {
     let mut scene = tank();
     scene.motion = Motion::FreeDecay { amplitude: 0.005 };
     scene.output.end_time = 1.0;
-    let samples = common::sample::<2, _>(&scene, |s| {
+    let samples = sample::<2, _>(&scene, |s| {
         let p = &s.state().particles;
         let momentum_x: f64 = p.fluid().map(|i| p.mass[i] * p.velocity[i][0]).sum();
         let mass: f64 = p.fluid().map(|i| p.mass[i]).sum();
         (momentum_x, mass, total_energy(s))
-    });
+    })
+    .unwrap();
     let (_, mass, e0) = samples[0];
     // Linear wave energy rho g A^2 L / 4 per unit width: the scale energy errors are judged on.
     let wave_energy = scene.fluid.density * G * 0.005f64.powi(2) * scene.tank.length / 4.0;
@@ -51,10 +52,11 @@ fn a_tank_left_alone_keeps_zero_momentum_and_does_not_gain_energy() {
     // M omega A; at rest it must stay at round-off.
     let mut rest = tank();
     rest.output.end_time = 0.5;
-    let at_rest = common::sample::<2, _>(&rest, |s| {
+    let at_rest = sample::<2, _>(&rest, |s| {
         let p = &s.state().particles;
         p.fluid().map(|i| p.mass[i] * p.velocity[i][0]).sum::<f64>()
-    });
+    })
+    .unwrap();
     let scale = mass * (G * rest.fill.height).sqrt();
     let worst = at_rest.iter().map(|m| m.abs()).fold(0.0, f64::max);
     eprintln!("at rest: largest |momentum_x| {:.3e} of M sqrt(gH)", worst / scale);
@@ -66,14 +68,15 @@ fn wall_force_equals_the_momentum_balance() {
     let mut scene = tank();
     scene.motion = Motion::Harmonic { amplitude: 0.01, frequency: 1.5, direction: [1.0, 0.0, 0.3], ramp_time: 0.2 };
     scene.output.end_time = 0.6;
-    let checks = common::sample::<2, _>(&scene, |s| {
+    let checks = sample::<2, _>(&scene, |s| {
         let state = s.state();
         let p = &state.particles;
         let body = to_solver::<2>(&(s.config().gravity - state.kinematics.acceleration));
         let balance: nalgebra::Vector2<f64> = p.fluid().map(|i| (body - state.acceleration[i]) * p.mass[i]).sum();
         let wall = to_solver::<2>(&state.loads.force);
         ((wall - balance).norm(), balance.norm())
-    });
+    })
+    .unwrap();
     for (error, scale) in checks {
         assert!(error <= 1e-10 * scale, "wall force differs from sum m (g - a_abs) by {error} of {scale}");
     }
@@ -88,7 +91,7 @@ fn halving_the_step_quarters_the_error() {
     let end_state = |dt: f64| {
         let mut s = scene.clone();
         s.numerics.fixed_dt = Some(dt);
-        let last = common::sample::<2, _>(&s, |solver| solver.state().particles.clone()).pop().unwrap();
+        let last = sample::<2, _>(&s, |solver| solver.state().particles.clone()).unwrap().pop().unwrap();
         last
     };
     let dt = 2.0e-4;
@@ -110,7 +113,7 @@ fn one_and_two_threads_give_identical_time_series() {
     let run = |threads: usize| {
         let mut s = scene.clone();
         s.numerics.threads = threads;
-        common::run(&s)
+        slosh::run::run(&s, slosh::run::RunOptions { out_dir: None, on_output: Box::new(|_| {}) }).unwrap()
     };
     assert_eq!(run(1), run(2));
 }

@@ -1,0 +1,125 @@
+//! Resolution ladders of the validation cases, printed as the markdown tables of
+//! docs/validation.md:
+//!
+//!     cargo run --release --example validation_study > docs/validation_tables.md
+
+use slosh::scene::{Motion, Scene};
+use slosh::validation::{dam_break_front, example_scene, forced_surge, free_decay, hydrostatic, poiseuille};
+use std::time::Instant;
+
+fn with_dx(scene: &Scene, dx: f64) -> Scene {
+    let mut s = scene.clone();
+    s.numerics.dx = dx;
+    s
+}
+
+fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
+    let start = Instant::now();
+    let out = f();
+    (out, start.elapsed().as_secs_f64())
+}
+
+fn hydrostatic_ladder() {
+    println!("## Hydrostatic tank\n");
+    println!("| case | dx [m] | h/dx | floor pressure error | vertical force error | max \\|u\\| / sqrt(gH), t >= 3 s | wall time [s] |");
+    println!("| --- | --- | --- | --- | --- | --- | --- |");
+    let two = example_scene("hydrostatic");
+    for dx in [0.01, 0.005, 0.0025] {
+        let (r, secs) = timed(|| hydrostatic::<2>(&with_dx(&two, dx), 3.0).unwrap());
+        println!("| 2D | {dx} | 2 | {:+.3} % | {:+.4} % | {:.2e} | {secs:.0} |", 100.0 * r.floor_pressure_error, 100.0 * r.vertical_force_error, r.max_velocity);
+    }
+    let three = example_scene("hydrostatic_3d");
+    for (dx, h) in [(0.01, 1.5), (0.01, 2.0), (0.005, 1.5)] {
+        let mut s = with_dx(&three, dx);
+        s.numerics.h_over_dx = h;
+        s.output.end_time = 4.0;
+        let (r, secs) = timed(|| hydrostatic::<3>(&s, 3.0).unwrap());
+        println!("| 3D | {dx} | {h} | {:+.3} % | {:+.4} % | {:.2e} | {secs:.0} |", 100.0 * r.floor_pressure_error, 100.0 * r.vertical_force_error, r.max_velocity);
+    }
+    println!();
+}
+
+fn dam_break_ladder() {
+    println!("## Dam break (Martin & Moyce 1952, a = 2.25 in)\n");
+    println!("| particles across a | T | Z (SPH) | Z (experiment) | deviation |");
+    println!("| --- | --- | --- | --- | --- |");
+    let scene = example_scene("dam_break");
+    let a = scene.fill.column_length.unwrap();
+    for n in [20.0, 40.0, 80.0] {
+        for (t, z, z_exp) in dam_break_front(&with_dx(&scene, a / n)).unwrap() {
+            println!("| {n} | {t:.3} | {z:.3} | {z_exp:.3} | {:+.1} % |", 100.0 * (z / z_exp - 1.0));
+        }
+    }
+    println!();
+}
+
+fn sloshing_ladder() {
+    println!("## Linear sloshing, free decay of the first mode (h/L = 0.5)\n");
+    println!("| case | particles along L | h/dx | amplitude / h | omega_1 [rad/s] | theory | error | damping ratio | wall time [s] |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    let two = example_scene("free_decay");
+    let length = two.tank.length;
+    let amplitude = |s: &Scene| match s.motion {
+        Motion::FreeDecay { amplitude } => amplitude / s.fill.height,
+        _ => f64::NAN,
+    };
+    for (n, a) in [(20.0, 0.04), (40.0, 0.04), (80.0, 0.04), (40.0, 0.01), (80.0, 0.01)] {
+        let mut s = with_dx(&two, length / n);
+        s.motion = Motion::FreeDecay { amplitude: a * s.fill.height };
+        let ((w, w0, zeta), secs) = timed(|| free_decay::<2>(&s).unwrap());
+        println!("| 2D | {n} | 2 | {:.2} | {w:.4} | {w0:.4} | {:+.3} % | {zeta:.4} | {secs:.0} |", amplitude(&s), 100.0 * (w / w0 - 1.0));
+    }
+    let three = example_scene("free_decay_3d");
+    for n in [20.0, 40.0] {
+        let s = with_dx(&three, length / n);
+        let ((w, w0, zeta), secs) = timed(|| free_decay::<3>(&s).unwrap());
+        println!("| 3D | {n} | {} | {:.2} | {w:.4} | {w0:.4} | {:+.3} % | {zeta:.4} | {secs:.0} |", s.numerics.h_over_dx, amplitude(&s), 100.0 * (w / w0 - 1.0));
+    }
+    println!();
+}
+
+fn surge_ladder() {
+    println!("## Forced surge at Omega = omega_1 / 2\n");
+    println!("| particles along L | force amplitude [N/m] | theory | error | sloshing part [N/m] | theory | error |");
+    println!("| --- | --- | --- | --- | --- | --- | --- |");
+    let scene = example_scene("forced_surge");
+    for n in [20.0, 40.0, 80.0] {
+        let r = forced_surge(&with_dx(&scene, scene.tank.length / n)).unwrap();
+        println!(
+            "| {n} | {:.4} | {:.4} | {:+.2} % | {:.4} | {:.4} | {:+.2} % |",
+            r.force,
+            r.expected_force,
+            100.0 * (r.force / r.expected_force - 1.0),
+            r.sloshing_force,
+            r.expected_sloshing_force,
+            100.0 * (r.sloshing_force / r.expected_sloshing_force - 1.0)
+        );
+    }
+    println!();
+}
+
+fn poiseuille_ladder() {
+    println!("## Poiseuille flow (Morris et al. 1997)\n");
+    println!("| particles across | max error t = 0.1 s | 0.2 s | 0.4 s | 1.0 s (steady) |");
+    println!("| --- | --- | --- | --- | --- |");
+    let scene = example_scene("poiseuille");
+    for n in [10.0, 20.0, 40.0] {
+        let mut s = with_dx(&scene, scene.tank.height / n);
+        s.tank.length = (16.0 * s.numerics.dx).max(scene.tank.length);
+        let errors = poiseuille(&s).unwrap();
+        let at = |t: f64| errors.iter().find(|(ti, _)| (ti - t).abs() < 1e-9).map_or(f64::NAN, |e| 100.0 * e.1);
+        println!("| {n} | {:.2} % | {:.2} % | {:.2} % | {:.2} % |", at(0.1), at(0.2), at(0.4), at(1.0));
+    }
+    println!();
+}
+
+fn main() {
+    let only = std::env::args().nth(1);
+    let cases: [(&str, fn()); 5] =
+        [("hydrostatic", hydrostatic_ladder), ("dam_break", dam_break_ladder), ("sloshing", sloshing_ladder), ("surge", surge_ladder), ("poiseuille", poiseuille_ladder)];
+    for (name, run) in cases {
+        if only.as_deref().is_none_or(|o| o == name) {
+            run();
+        }
+    }
+}
