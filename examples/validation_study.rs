@@ -21,12 +21,12 @@ fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
 
 fn hydrostatic_ladder() {
     println!("## Hydrostatic tank\n");
-    println!("| case | dx [m] | h/dx | floor pressure error | vertical force error | max \\|u\\| / sqrt(gH), t >= 3 s | wall time [s] |");
-    println!("| --- | --- | --- | --- | --- | --- | --- |");
+    println!("| case | dx [m] | h/dx | floor pressure error | vertical force error | moment error | max \\|u\\| / sqrt(gH), t >= 3 s | wall time [s] |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- |");
     let two = example_scene("hydrostatic");
     for dx in [0.01, 0.005, 0.0025] {
         let (r, secs) = timed(|| hydrostatic::<2>(&with_dx(&two, dx), 3.0).unwrap());
-        println!("| 2D | {dx} | 2 | {:+.3} % | {:+.4} % | {:.2e} | {secs:.0} |", 100.0 * r.floor_pressure_error, 100.0 * r.vertical_force_error, r.max_velocity);
+        println!("| 2D | {dx} | 2 | {:+.3} % | {:+.4} % | {:+.4} % | {:.2e} | {secs:.0} |", 100.0 * r.floor_pressure_error, 100.0 * r.vertical_force_error, 100.0 * r.moment_error, r.max_velocity);
     }
     let three = example_scene("hydrostatic_3d");
     for (dx, h) in [(0.01, 1.5), (0.01, 2.0), (0.005, 1.5)] {
@@ -34,7 +34,7 @@ fn hydrostatic_ladder() {
         s.numerics.h_over_dx = h;
         s.output.end_time = 4.0;
         let (r, secs) = timed(|| hydrostatic::<3>(&s, 3.0).unwrap());
-        println!("| 3D | {dx} | {h} | {:+.3} % | {:+.4} % | {:.2e} | {secs:.0} |", 100.0 * r.floor_pressure_error, 100.0 * r.vertical_force_error, r.max_velocity);
+        println!("| 3D | {dx} | {h} | {:+.3} % | {:+.4} % | {:+.4} % | {:.2e} | {secs:.0} |", 100.0 * r.floor_pressure_error, 100.0 * r.vertical_force_error, 100.0 * r.moment_error, r.max_velocity);
     }
     println!();
 }

@@ -32,6 +32,8 @@ pub struct Hydrostatic {
     pub floor_pressure_error: f64,
     /// Vertical force / weight - 1.
     pub vertical_force_error: f64,
+    /// Moment about the tank origin / (weight x L/2) - 1: the weight acts at mid-length.
+    pub moment_error: f64,
     /// Largest liquid speed / sqrt(g H).
     pub max_velocity: f64,
     /// Whether the liquid mass stayed the same to the last bit.
@@ -50,7 +52,7 @@ pub fn hydrostatic<const D: usize>(scene: &Scene, settled_from: f64) -> Result<H
             .collect();
         // The bottom layer's pressure taken down to z = 0.
         let floor = bottom.iter().map(|&i| p.pressure[i] + p.density[i] * g * p.position[i][D - 1]).sum::<f64>() / bottom.len() as f64;
-        (d.time, floor, -d.force.z, d.max_velocity, d.fluid_mass)
+        (d.time, floor, -d.force.z, d.max_velocity, d.fluid_mass, d.moment.y)
     })?;
     let settled: Vec<_> = samples.iter().filter(|s| s.0 >= settled_from - 1e-9).collect();
     let n = settled.len() as f64;
@@ -58,6 +60,7 @@ pub fn hydrostatic<const D: usize>(scene: &Scene, settled_from: f64) -> Result<H
     Ok(Hydrostatic {
         floor_pressure_error: settled.iter().map(|s| s.1).sum::<f64>() / n / (scene.fluid.density * g * scene.fill.height) - 1.0,
         vertical_force_error: settled.iter().map(|s| s.2).sum::<f64>() / n / weight - 1.0,
+        moment_error: settled.iter().map(|s| s.5).sum::<f64>() / n / (weight * 0.5 * scene.tank.length) - 1.0,
         max_velocity: settled.iter().map(|s| s.3).fold(0.0, f64::max) / (g * scene.fill.height).sqrt(),
         mass_constant: samples.iter().all(|s| s.4 == samples[0].4),
     })

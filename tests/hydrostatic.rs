@@ -5,9 +5,10 @@ use slosh::validation::{Hydrostatic, example_scene, hydrostatic};
 
 fn report(dimension: usize, r: &Hydrostatic) {
     eprintln!(
-        "{dimension}D hydrostatic: floor pressure {:+.3} % of rho0 g H, vertical force {:+.4} % of the weight, max |u| {:.2e} sqrt(gH)",
+        "{dimension}D hydrostatic: floor pressure {:+.3} % of rho0 g H, vertical force {:+.4} % of the weight, moment {:+.4} % of W L/2, max |u| {:.2e} sqrt(gH)",
         100.0 * r.floor_pressure_error,
         100.0 * r.vertical_force_error,
+        100.0 * r.moment_error,
         r.max_velocity
     );
 }
@@ -18,6 +19,7 @@ fn two_d_tank_at_rest_is_hydrostatic() {
     report(2, &r);
     assert!(r.floor_pressure_error.abs() < 0.01);
     assert!(r.vertical_force_error.abs() < 0.005);
+    assert!(r.moment_error.abs() < 0.005);
     assert!(r.max_velocity < 1e-3);
     assert!(r.mass_constant);
 }
@@ -30,6 +32,7 @@ fn three_d_tank_at_rest_is_hydrostatic() {
     report(3, &r);
     assert!(r.floor_pressure_error.abs() < 0.01);
     assert!(r.vertical_force_error.abs() < 0.005);
+    assert!(r.moment_error.abs() < 0.005);
     assert!(r.max_velocity < 1e-2);
     assert!(r.mass_constant);
 }

@@ -19,6 +19,20 @@ fn three_d_first_mode_frequency_matches_linear_theory() {
     check_free_decay(3, free_decay::<3>(&example_scene("free_decay_3d")).unwrap());
 }
 
+/// The wave probes 5 % in from each wall read the initial tilt eta = A cos(pi x / L) to a
+/// twentieth of a particle spacing.
+#[test]
+fn probes_read_the_initial_free_surface() {
+    let scene = example_scene("free_decay");
+    let slosh::scene::Motion::FreeDecay { amplitude } = scene.motion else { panic!("free-decay scene") };
+    let sim = slosh::simulation::Simulation::new(&scene, Default::default()).unwrap();
+    let d = sim.diagnostics();
+    let expected = amplitude * (0.05 * std::f64::consts::PI).cos();
+    for (probe, sign) in d.probes.iter().zip([1.0, -1.0]) {
+        assert!((probe - sign * expected).abs() < 0.05 * scene.numerics.dx, "probe {probe} vs {}", sign * expected);
+    }
+}
+
 #[test]
 fn forced_surge_below_resonance_matches_potential_theory() {
     let scene = example_scene("forced_surge");
