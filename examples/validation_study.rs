@@ -1,7 +1,10 @@
 //! Resolution ladders of the validation cases, printed as the markdown tables of
 //! docs/validation.md:
 //!
-//!     cargo run --release --example validation_study > docs/validation_tables.md
+//!     cargo run --release --example validation_study [CASE]
+//!
+//! CASE is one of hydrostatic, dam_break, sloshing, surge, poiseuille, hydrostatic_3d_fine;
+//! without it all run (about an hour on 2 cores).
 
 use slosh::scene::{Motion, Scene};
 use slosh::validation::{dam_break_front, example_scene, forced_surge, free_decay, hydrostatic, poiseuille};
@@ -28,14 +31,26 @@ fn hydrostatic_ladder() {
         let (r, secs) = timed(|| hydrostatic::<2>(&with_dx(&two, dx), 3.0).unwrap());
         println!("| 2D | {dx} | 2 | {:+.3} % | {:+.4} % | {:+.4} % | {:.2e} | {secs:.0} |", 100.0 * r.floor_pressure_error, 100.0 * r.vertical_force_error, 100.0 * r.moment_error, r.max_velocity);
     }
+    hydrostatic_3d_ladder(&[(0.01, 1.5), (0.01, 2.0)]);
+    println!();
+}
+
+/// 3D rows: (dx, h/dx).
+fn hydrostatic_3d_ladder(rows: &[(f64, f64)]) {
     let three = example_scene("hydrostatic_3d");
-    for (dx, h) in [(0.01, 1.5), (0.01, 2.0), (0.005, 1.5)] {
+    for &(dx, h) in rows {
         let mut s = with_dx(&three, dx);
         s.numerics.h_over_dx = h;
         s.output.end_time = 4.0;
         let (r, secs) = timed(|| hydrostatic::<3>(&s, 3.0).unwrap());
         println!("| 3D | {dx} | {h} | {:+.3} % | {:+.4} % | {:+.4} % | {:.2e} | {secs:.0} |", 100.0 * r.floor_pressure_error, 100.0 * r.vertical_force_error, 100.0 * r.moment_error, r.max_velocity);
     }
+}
+
+/// The finer 3D tank at rest, apart because it takes about 20 minutes on 2 cores.
+fn hydrostatic_3d_fine() {
+    println!("## Hydrostatic tank, finer 3D\n");
+    hydrostatic_3d_ladder(&[(0.005, 1.5)]);
     println!();
 }
 
@@ -115,8 +130,14 @@ fn poiseuille_ladder() {
 
 fn main() {
     let only = std::env::args().nth(1);
-    let cases: [(&str, fn()); 5] =
-        [("hydrostatic", hydrostatic_ladder), ("dam_break", dam_break_ladder), ("sloshing", sloshing_ladder), ("surge", surge_ladder), ("poiseuille", poiseuille_ladder)];
+    let cases: [(&str, fn()); 6] = [
+        ("hydrostatic", hydrostatic_ladder),
+        ("dam_break", dam_break_ladder),
+        ("sloshing", sloshing_ladder),
+        ("surge", surge_ladder),
+        ("poiseuille", poiseuille_ladder),
+        ("hydrostatic_3d_fine", hydrostatic_3d_fine),
+    ];
     for (name, run) in cases {
         if only.as_deref().is_none_or(|o| o == name) {
             run();

@@ -2,7 +2,8 @@
 //! and a 3D sloshing tank, median of repeated runs.
 
 use crate::run::prescribed;
-use crate::scene::{Motion, Scene};
+use crate::scene::Scene;
+use crate::validation::example_scene;
 use crate::solver::Solver;
 use std::time::Instant;
 
@@ -12,32 +13,22 @@ pub struct Case {
     pub scene: Scene,
 }
 
-/// The 2D dam break of Martin & Moyce with about 20k liquid particles.
+/// The 2D dam break of Martin & Moyce (examples/scenes/dam_break.toml) with 20k liquid
+/// particles.
 pub fn dam_break_2d() -> Scene {
-    let a = 0.05715;
-    let mut s = Scene::default();
-    s.tank.length = 5.0 * a;
-    s.tank.height = 3.0 * a;
-    s.tank.width = 1.0;
-    s.fill.height = 2.0 * a;
-    s.fill.column_length = Some(a);
-    s.fluid.expected_velocity = 2.0 * (9.81 * 2.0 * a).sqrt();
-    s.numerics.dx = a / 100.0;
-    s.numerics.alpha = 0.02;
+    let mut s = example_scene("dam_break");
+    s.numerics.dx = s.fill.column_length.expect("a column") / 100.0;
     s
 }
 
-/// A 3D tank in surge, about 100k particles with walls.
+/// The forced-surge tank (examples/scenes/forced_surge.toml) in 3D, 0.1 m wide, about 100k
+/// particles with the walls.
 pub fn sloshing_tank_3d() -> Scene {
-    let mut s = Scene::default();
+    let mut s = example_scene("forced_surge");
     s.dimension = 3;
-    s.tank.length = 0.2;
     s.tank.width = 0.1;
-    s.tank.height = 0.12;
-    s.fill.height = 0.06;
-    s.numerics.dx = 0.0028;
+    s.numerics.dx = 0.0036;
     s.numerics.h_over_dx = 1.5;
-    s.motion = Motion::Harmonic { amplitude: 0.005, frequency: 1.0, direction: [1.0, 0.0, 0.0], ramp_time: 0.5 };
     s
 }
 

@@ -461,91 +461,19 @@ fn evaluate<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &
     let eos = config.eos;
     p.pressure[..nf].par_iter_mut().zip(p.density[..nf].par_iter()).for_each(|(pr, rho)| *pr = eos.pressure(*rho));
     scratch.grid.build(&p.position, nf);
-    let (kernel, grid) = (&config.kernel, &scratch.grid);
-
-    let velocities = &scratch.velocities;
-    let pr: &Particles<D> = p;
-    (nf..pr.len())
-        .into_par_iter()
-        .map(|w| {
-            let mut sums = WallSums::default();
-            let x_w = &pr.position[w];
-            grid.for_each_fluid_neighbour(&pr.position, x_w, |f, x_wf, r| {
-                sums.add(kernel.value(r), pr.pressure[f], pr.density[f], &x_wf, &velocities[f]);
-            });
-            sums.finish(&frame.body_acceleration(x_w, &SVector::zeros()), &eos, config.wall_slip)
-        })
-        .collect_into_vec(&mut scratch.walls);
-    for (k, wall) in scratch.walls.iter().enumerate() {
-        p.pressure[nf + k] = wall.pressure;
-        p.density[nf + k] = wall.density;
-        scratch.velocities[nf + k] = wall.velocity;
-    }
-
-    let pr: &Particles<D> = p;
+    extrapolate_walls(config, &frame, p, scratch);
+    let p: &Particles<D> = p;
     scratch.volume.par_iter_mut().zip(scratch.p_over_rho2.par_iter_mut()).enumerate().for_each(|(j, (v, q))| {
-        *v = pr.volume(j);
-        *q = pr.pressure[j] / (pr.density[j] * pr.density[j]);
+        *v = p.volume(j);
+        *q = p.pressure[j] / (p.density[j] * p.density[j]);
     });
-    let (volume, p_over_rho2) = (&scratch.volume, &scratch.p_over_rho2);
     if config.density_diffusion == DensityDiffusion::Renormalised {
-        scratch.renormalised.par_iter_mut().enumerate().for_each(|(i, out)| {
-            let mut sums = renormalisation::Sums::default();
-            grid.for_each_fluid_neighbour(&pr.position, &pr.position[i], |j, x_ij, r| {
-                if j != i {
-                    sums.add(&x_ij, kernel.gradient_factor(r), volume[j], pr.density[i], pr.density[j]);
-                }
-            });
-            *out = renormalisation::finish(&sums);
-        });
+        renormalise(config, p, scratch);
     }
-
-    let (velocities, renormalised) = (&scratch.velocities, &scratch.renormalised);
-    let (h, c0) = (config.h, eos.c0);
-    let reference = config.reference_point;
-    scratch.rates.par_iter_mut().enumerate().for_each(|(i, out)| {
-        let (x_i, u_i, rho_i) = (&pr.position[i], &velocities[i], pr.density[i]);
-        let p_over_rho2_i = p_over_rho2[i];
-        let mut rates = Rates::default();
-        grid.for_each_neighbour(&pr.position, x_i, |j, x_ij, r| {
-            if j == i {
-                return;
-            }
-            let is_wall = j >= nf;
-            let (m_j, rho_j) = (pr.mass[j], pr.density[j]);
-            let f = kernel.gradient_factor(r);
-            let grad = x_ij * f;
-            let mut acc = SVector::<f64, D>::zeros();
-            if config.pressure {
-                acc += grad * momentum::pressure_coefficient(m_j, p_over_rho2_i, p_over_rho2[j]);
-            }
-            if config.artificial_viscosity {
-                let u_ij = if is_wall { *u_i } else { u_i - velocities[j] };
-                let pi_ij = viscosity::artificial_viscosity(config.alpha, c0, h, &u_ij, &x_ij, r, 0.5 * (rho_i + rho_j));
-                acc -= grad * (m_j * pi_ij);
-            }
-            if config.laminar_viscosity && !(is_wall && config.wall_slip == WallSlip::FreeSlip) {
-                acc += (u_i - velocities[j]) * viscosity::laminar_viscosity_coefficient(m_j, config.nu, rho_i, rho_j, f, r, h);
-            }
-            if is_wall {
-                rates.wall_acceleration += acc;
-                let arm = to_world(&(x_i - x_ij)) - reference;
-                rates.wall_moment += arm.cross(&to_world(&(-acc * pr.mass[i])));
-            } else if config.density_diffusion != DensityDiffusion::Off {
-                let zero = SVector::zeros();
-                let (g_i, g_j) = match config.density_diffusion {
-                    DensityDiffusion::Renormalised => (&renormalised[i].density_gradient, &renormalised[j].density_gradient),
-                    _ => (&zero, &zero),
-                };
-                let psi = continuity::psi(config.density_diffusion, rho_i, rho_j, g_i, g_j, &x_ij);
-                rates.diffusion += continuity::diffusion_pair(psi, f, volume[j]);
-            }
-            rates.acceleration += acc;
-        });
-        rates.acceleration += frame.body_acceleration(x_i, u_i);
-        rates.diffusion = continuity::diffusion_rate(config.delta, h, c0, rates.diffusion);
-        *out = rates;
-    });
+    let mut rates = std::mem::take(&mut scratch.rates);
+    let scratch_view: &Scratch<D> = scratch;
+    rates.par_iter_mut().enumerate().for_each(|(i, out)| *out = fluid_rates(config, &frame, p, scratch_view, i));
+    scratch.rates = rates;
 
     let mut loads = Loads::default();
     for (i, r) in scratch.rates.iter().enumerate() {
@@ -556,4 +484,90 @@ fn evaluate<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &
     }
     state.loads = loads;
     state.kinematics = *kinematics;
+}
+
+/// Wall pressure, density and no-slip velocity from the liquid around each wall particle.
+fn extrapolate_walls<const D: usize>(config: &Config<D>, frame: &TankFrame<D>, p: &mut Particles<D>, scratch: &mut Scratch<D>) {
+    let nf = p.n_fluid;
+    let (kernel, grid, velocities) = (&config.kernel, &scratch.grid, &scratch.velocities);
+    let pr: &Particles<D> = p;
+    (nf..pr.len())
+        .into_par_iter()
+        .map(|w| {
+            let mut sums = WallSums::default();
+            let x_w = &pr.position[w];
+            grid.for_each_fluid_neighbour(&pr.position, x_w, |f, x_wf, r| {
+                sums.add(kernel.value(r), pr.pressure[f], pr.density[f], &x_wf, &velocities[f]);
+            });
+            sums.finish(&frame.body_acceleration(x_w, &SVector::zeros()), &config.eos, config.wall_slip)
+        })
+        .collect_into_vec(&mut scratch.walls);
+    for (k, wall) in scratch.walls.iter().enumerate() {
+        p.pressure[nf + k] = wall.pressure;
+        p.density[nf + k] = wall.density;
+        scratch.velocities[nf + k] = wall.velocity;
+    }
+}
+
+/// L_i and the renormalised density gradient of each liquid particle, over liquid neighbours.
+fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &mut Scratch<D>) {
+    let (kernel, grid, volume) = (&config.kernel, &scratch.grid, &scratch.volume);
+    scratch.renormalised.par_iter_mut().enumerate().for_each(|(i, out)| {
+        let mut sums = renormalisation::Sums::default();
+        grid.for_each_fluid_neighbour(&p.position, &p.position[i], |j, x_ij, r| {
+            if j != i {
+                sums.add(&x_ij, kernel.gradient_factor(r), volume[j], p.density[i], p.density[j]);
+            }
+        });
+        *out = renormalisation::finish(&sums);
+    });
+}
+
+/// Eq. 16 and the delta-SPH rate of liquid particle i, and what its wall neighbours take.
+fn fluid_rates<const D: usize>(config: &Config<D>, frame: &TankFrame<D>, p: &Particles<D>, scratch: &Scratch<D>, i: usize) -> Rates<D> {
+    let nf = p.n_fluid;
+    let (kernel, velocities, renormalised) = (&config.kernel, &scratch.velocities, &scratch.renormalised);
+    let (volume, p_over_rho2) = (&scratch.volume, &scratch.p_over_rho2);
+    let (h, c0) = (config.h, config.eos.c0);
+    let (x_i, u_i, rho_i) = (&p.position[i], &velocities[i], p.density[i]);
+    let mut rates = Rates::default();
+    scratch.grid.for_each_neighbour(&p.position, x_i, |j, x_ij, r| {
+        if j == i {
+            return;
+        }
+        let is_wall = j >= nf;
+        let (m_j, rho_j) = (p.mass[j], p.density[j]);
+        let f = kernel.gradient_factor(r);
+        let grad = x_ij * f;
+        let mut acc = SVector::<f64, D>::zeros();
+        if config.pressure {
+            acc += grad * momentum::pressure_coefficient(m_j, p_over_rho2[i], p_over_rho2[j]);
+        }
+        if config.artificial_viscosity {
+            // Walls are at rest in the tank frame.
+            let u_ij = if is_wall { *u_i } else { u_i - velocities[j] };
+            let pi_ij = viscosity::artificial_viscosity(config.alpha, c0, h, &u_ij, &x_ij, r, 0.5 * (rho_i + rho_j));
+            acc -= grad * (m_j * pi_ij);
+        }
+        if config.laminar_viscosity && !(is_wall && config.wall_slip == WallSlip::FreeSlip) {
+            acc += (u_i - velocities[j]) * viscosity::laminar_viscosity_coefficient(m_j, config.nu, rho_i, rho_j, f, r, h);
+        }
+        if is_wall {
+            rates.wall_acceleration += acc;
+            let arm = to_world(&(x_i - x_ij)) - config.reference_point;
+            rates.wall_moment += arm.cross(&to_world(&(-acc * p.mass[i])));
+        } else if config.density_diffusion != DensityDiffusion::Off {
+            let zero = SVector::zeros();
+            let (g_i, g_j) = match config.density_diffusion {
+                DensityDiffusion::Renormalised => (&renormalised[i].density_gradient, &renormalised[j].density_gradient),
+                _ => (&zero, &zero),
+            };
+            let psi = continuity::psi(config.density_diffusion, rho_i, rho_j, g_i, g_j, &x_ij);
+            rates.diffusion += continuity::diffusion_pair(psi, f, volume[j]);
+        }
+        rates.acceleration += acc;
+    });
+    rates.acceleration += frame.body_acceleration(x_i, u_i);
+    rates.diffusion = continuity::diffusion_rate(config.delta, h, c0, rates.diffusion);
+    rates
 }

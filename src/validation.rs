@@ -135,8 +135,21 @@ pub fn poiseuille(scene: &Scene) -> Result<Vec<(f64, f64)>, SolverError> {
     })
 }
 
+/// The scenes under examples/scenes, built into the library so tools find them anywhere.
+const EXAMPLE_SCENES: [(&str, &str); 9] = [
+    ("dam_break", include_str!("../examples/scenes/dam_break.toml")),
+    ("forced_surge", include_str!("../examples/scenes/forced_surge.toml")),
+    ("free_decay", include_str!("../examples/scenes/free_decay.toml")),
+    ("free_decay_3d", include_str!("../examples/scenes/free_decay_3d.toml")),
+    ("hydrostatic", include_str!("../examples/scenes/hydrostatic.toml")),
+    ("hydrostatic_3d", include_str!("../examples/scenes/hydrostatic_3d.toml")),
+    ("millimetre_tank", include_str!("../examples/scenes/millimetre_tank.toml")),
+    ("poiseuille", include_str!("../examples/scenes/poiseuille.toml")),
+    ("table_motion", include_str!("../examples/scenes/table_motion.toml")),
+];
+
 /// One of the scenes under examples/scenes, by file stem.
 pub fn example_scene(name: &str) -> Scene {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenes").join(format!("{name}.toml"));
-    Scene::from_file(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+    let (_, text) = EXAMPLE_SCENES.iter().find(|(n, _)| *n == name).unwrap_or_else(|| panic!("no example scene {name}"));
+    Scene::from_toml_str(text).unwrap_or_else(|e| panic!("examples/scenes/{name}.toml: {e}"))
 }

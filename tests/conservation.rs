@@ -5,16 +5,14 @@
 use slosh::frame::to_solver;
 use slosh::scene::{Motion, Scene};
 use slosh::solver::Solver;
-use slosh::validation::sample;
+use slosh::validation::{example_scene, sample};
 
 const G: f64 = 9.81;
 
+/// The free-decay tank at rest, coarse and inviscid.
 fn tank() -> Scene {
-    let mut s = Scene::default();
-    s.tank.length = 0.2;
-    s.tank.height = 0.2;
-    s.tank.width = 1.0;
-    s.fill.height = 0.1;
+    let mut s = example_scene("free_decay");
+    s.motion = Motion::None;
     s.numerics.dx = 0.01;
     s.fluid.viscosity = 0.0;
     s.output.interval = 0.02;
