@@ -413,10 +413,12 @@ fn correct<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &S
     }
 }
 
-/// Refuses a drift that took a particle out of the tank or a density past its bound.
+/// Refuses a drift that took a particle out of the tank or a density past its bound. A particle
+/// counts as out once it is past the middle of the wall layers (h beyond the wall surface):
+/// grazing a wall by a fraction of a spacing happens in violent flow and is not yet escape.
 fn check_drift<const D: usize>(config: &Config<D>, state: &State<D>) -> Result<(), String> {
     let p = &state.particles;
-    let tolerance = config.dx;
+    let tolerance = config.h;
     let outside = p.position[..p.n_fluid].par_iter().position_first(|x| {
         (0..D).any(|a| !(config.periodic_x.is_some() && a == 0) && !(x[a] >= -tolerance && x[a] <= config.tank_extent[a] + tolerance))
     });
