@@ -7,6 +7,7 @@
 //! `body_acceleration` takes the particle's position and velocity.
 
 use nalgebra::{SVector, Vector3};
+use serde::{Deserialize, Serialize};
 
 /// World axes that the solver's axes map to.
 const fn world_axis(dim: usize, axis: usize) -> usize {
@@ -33,7 +34,7 @@ pub const fn vertical_axis<const D: usize>() -> usize {
 }
 
 /// Motion of the tank relative to an inertial frame at one instant.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct TankKinematics {
     /// Translational acceleration of the tank [m/s^2], world axes.
     pub acceleration: Vector3<f64>,

@@ -19,6 +19,7 @@ pub mod scene;
 pub mod solver;
 pub mod timestep;
 pub mod viscosity;
+pub mod worker_pool;
 pub mod diagnostics;
 pub mod output;
 pub mod run;

@@ -28,9 +28,15 @@ fn ramp(t: f64, duration: f64) -> f64 {
     if t >= duration { 1.0 } else { 0.5 * (1.0 - (PI * t / duration).cos()) }
 }
 
+/// Linear interpolation between rows, or each row held over (t_k, t_k+1]: a co-simulation
+/// master sets an input at the start of a communication step and holds it to the step's end, so
+/// the step ending at t_k+1 still sees row k.
 fn table(rows: &[[f64; 4]], interpolation: Interpolation, t: f64) -> Vector3<f64> {
     let row = |r: &[f64; 4]| Vector3::new(r[1], r[2], r[3]);
-    let after = rows.partition_point(|r| r[0] <= t);
+    let after = match interpolation {
+        Interpolation::Hold => rows.partition_point(|r| r[0] < t),
+        Interpolation::Linear => rows.partition_point(|r| r[0] <= t),
+    };
     if after == 0 {
         return row(&rows[0]);
     }
@@ -67,7 +73,8 @@ mod tests {
         let hold = Motion::Table { rows, interpolation: Interpolation::Hold };
         assert_eq!(acceleration(&lin, 0.25), Vector3::new(0.5, 0.0, -1.0));
         assert_eq!(acceleration(&hold, 0.99), Vector3::zeros());
-        assert_eq!(acceleration(&hold, 1.0), Vector3::new(2.0, 0.0, -4.0));
+        assert_eq!(acceleration(&hold, 1.0), Vector3::zeros());
+        assert_eq!(acceleration(&hold, 1.0 + 1e-12), Vector3::new(2.0, 0.0, -4.0));
         assert_eq!(acceleration(&lin, 5.0), Vector3::new(2.0, 0.0, -4.0));
     }
 }

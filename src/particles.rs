@@ -1,6 +1,7 @@
 //! Particle state: plain arrays, fluid particles first, then wall particles.
 
 use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
@@ -10,7 +11,7 @@ pub enum Kind {
 
 /// Every per-particle quantity of the solver, one flat array each, so that a GPU kernel could
 /// own the same buffers. Indices `0..n_fluid` are fluid, `n_fluid..len()` are walls.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Particles<const D: usize> {
     pub n_fluid: usize,
     pub position: Vec<SVector<f64, D>>,

@@ -2,16 +2,34 @@
 //! through, so both land on their output or communication times the same way.
 
 use crate::diagnostics::{Diagnostics, Observer};
-use crate::frame::TankKinematics;
 use crate::output;
 use crate::scene::Scene;
-use crate::solver::{Solver, SolverError};
+use crate::solver::{Solver, State};
+use serde::{Deserialize, Serialize};
 use std::path::Path;
+
+pub use crate::frame::TankKinematics;
+pub use crate::solver::SolverError;
 
 enum Dimensioned {
     Two(Solver<2>),
     Three(Solver<3>),
 }
+
+/// The complete state of a run, opaque outside the solver: restored into a simulation of the
+/// same scene, the same steps repeat the outputs bit for bit.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Snapshot(DimensionedState);
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+enum DimensionedState {
+    Two(State<2>),
+    Three(State<3>),
+}
+
+#[derive(Debug, thiserror::Error)]
+#[error("the saved state does not fit this scene: {0}")]
+pub struct SnapshotMismatch(String);
 
 pub struct Simulation {
     solver: Dimensioned,
@@ -71,7 +89,32 @@ impl Simulation {
         self.observer.probes.len()
     }
 
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot(match &self.solver {
+            Dimensioned::Two(s) => DimensionedState::Two(s.state().clone()),
+            Dimensioned::Three(s) => DimensionedState::Three(s.state().clone()),
+        })
+    }
+
+    /// Puts back a snapshot taken of a simulation of the same scene.
+    pub fn restore(&mut self, snapshot: &Snapshot) -> Result<(), SnapshotMismatch> {
+        match (&mut self.solver, &snapshot.0) {
+            (Dimensioned::Two(s), DimensionedState::Two(state)) => restore_state(s, state),
+            (Dimensioned::Three(s), DimensionedState::Three(state)) => restore_state(s, state),
+            _ => Err(SnapshotMismatch("it was taken in the other dimension".into())),
+        }
+    }
+
     pub fn write_vtk(&self, path: &Path) -> std::io::Result<()> {
         with_solver!(self, s => output::write_vtp(path, &s.state().particles))
     }
+}
+
+fn restore_state<const D: usize>(solver: &mut Solver<D>, state: &State<D>) -> Result<(), SnapshotMismatch> {
+    let (saved, current) = (&state.particles, &solver.state().particles);
+    if (saved.n_fluid, saved.len()) != (current.n_fluid, current.len()) {
+        return Err(SnapshotMismatch(format!("{} fluid and {} wall particles saved, {} and {} here", saved.n_fluid, saved.len() - saved.n_fluid, current.n_fluid, current.len() - current.n_fluid)));
+    }
+    solver.set_state(state.clone());
+    Ok(())
 }

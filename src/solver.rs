@@ -20,8 +20,10 @@ use crate::renormalisation::{self, Renormalised};
 use crate::scene::{DensityDiffusion, Scene, WallSlip};
 use crate::timestep::{self, Factors, Limit, Limits};
 use crate::viscosity;
+use crate::worker_pool::WorkerPool;
 use nalgebra::{SVector, Vector3};
 use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 
 #[derive(Debug, thiserror::Error)]
 pub enum SolverError {
@@ -109,7 +111,7 @@ impl<const D: usize> Config<D> {
 
 /// Force and moment the liquid exerts on the tank through the wall interactions, world axes
 /// (per unit width in 2D).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Loads {
     pub force: Vector3<f64>,
     pub moment: Vector3<f64>,
@@ -117,7 +119,7 @@ pub struct Loads {
 
 /// The complete solver state: restoring it and repeating the same steps repeats the outputs
 /// bit for bit.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct State<const D: usize> {
     pub time: f64,
     pub steps: u64,
@@ -172,7 +174,7 @@ pub struct Solver<const D: usize> {
     state: State<D>,
     trial: State<D>,
     scratch: Scratch<D>,
-    pool: rayon::ThreadPool,
+    pool: WorkerPool,
 }
 
 impl<const D: usize> Solver<D> {
@@ -180,7 +182,7 @@ impl<const D: usize> Solver<D> {
     pub fn new(scene: &Scene, kinematics: TankKinematics) -> Result<Self, SolverError> {
         let config = Config::<D>::new(scene);
         let particles = geometry::build::<D>(scene, &config.eos);
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(scene.numerics.threads).build().map_err(|e| SolverError::Threads(e.to_string()))?;
+        let pool = WorkerPool::new(scene.numerics.threads).map_err(|e| SolverError::Threads(e.to_string()))?;
         let n = particles.len();
         let nf = particles.n_fluid;
         let (lower, upper) = bounding_box(&particles.position);

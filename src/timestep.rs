@@ -1,9 +1,10 @@
 //! Explicit WCSPH time-step limits (Morris et al. 1997; Adami et al. 2012): the step is the
 //! smallest of the acoustic CFL, body-force and viscous limits.
 
+use serde::{Deserialize, Serialize};
 use std::fmt;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Limit {
     Cfl,
     Force,
@@ -26,7 +27,7 @@ impl fmt::Display for Limit {
 }
 
 /// Each limit of one step, kept so the diagnostics can show them.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Limits {
     pub cfl: f64,
     pub force: f64,
