@@ -1,6 +1,7 @@
 //! slosh: a weakly-compressible SPH model of a small sloshing tank.
 //!
-//! The solver (this crate's modules below) knows nothing of FMI.
+//! The solver (this crate's modules below) knows nothing of FMI; `fmi` is the FMI 2.0
+//! Co-Simulation layer around `simulation::Simulation`.
 
 pub mod boundary;
 pub mod continuity;
@@ -28,3 +29,4 @@ pub mod analysis;
 pub mod reference;
 pub mod bench;
 pub mod validation;
+pub mod fmi;

@@ -1,4 +1,4 @@
-//! The `slosh` command line: run a scene, or benchmark the solver.
+//! The `slosh` command line: run a scene, benchmark the solver, or package the FMU.
 
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -41,6 +41,12 @@ enum Command {
         #[arg(long, default_value_t = 5)]
         repeats: usize,
     },
+    /// Package SloshingTank.fmu (FMI 2.0 Co-Simulation) from the libslosh.so built beside this
+    /// executable (`cargo build --release` builds both).
+    Fmu {
+        #[arg(long, default_value = "target/fmu/SloshingTank.fmu")]
+        out: PathBuf,
+    },
 }
 
 fn main() -> ExitCode {
@@ -51,6 +57,7 @@ fn main() -> ExitCode {
             bench_command(&threads, steps, repeats);
             Ok(())
         }
+        Command::Fmu { out } => fmu_command(&out),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -100,6 +107,14 @@ fn run_command(path: &PathBuf, out: PathBuf, threads: Option<usize>, end_time: O
         started.elapsed().as_secs_f64(),
         out.join("timeseries.csv").display()
     );
+    Ok(())
+}
+
+fn fmu_command(out: &std::path::Path) -> Result<(), String> {
+    use slosh::fmi::package;
+    let library = package::library_next_to_executable().map_err(|e| e.to_string())?;
+    package::write_fmu(out, &library).map_err(|e| e.to_string())?;
+    eprintln!("slosh: wrote {} with {}", out.display(), library.display());
     Ok(())
 }
 

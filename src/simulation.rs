@@ -66,6 +66,11 @@ impl Simulation {
         with_solver!(self, s => s.time())
     }
 
+    /// Internal steps since t = 0.
+    pub fn steps(&self) -> u64 {
+        with_solver!(self, s => s.state().steps)
+    }
+
     pub fn sound_speed(&self) -> f64 {
         with_solver!(self, s => s.config().eos.c0)
     }

@@ -1,0 +1,171 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="SloshingTank" guid="{5b0c2f7e-1d4a-4e8b-9c3f-7a61d2e8b940}" description="SPH model of a small sloshing tank, shipped as an FMI 2.0 Co-Simulation FMU" generationTool="slosh 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="SloshingTank" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
+  <UnitDefinitions>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="m2/s"><BaseUnit m="2" s="-1"/></Unit>
+    <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="errors: illegal calls, invalid values, unstable steps"/>
+    <Category name="logStatusWarning" description="warnings: snapshots that could not be written"/>
+    <Category name="logSolver" description="per communication step: internal steps, last dt and what limited it, density deviation"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="0.1" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- 1 --><ScalarVariable name="dimension" valueReference="1" description="2: a vertical x-z slice (forces per unit width times tank.width); 3: the full tank" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="2" max="3" start="2"/>
+    </ScalarVariable>
+    <!-- 2 --><ScalarVariable name="tank.length" valueReference="2" description="inner length of the tank along x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.0072"/>
+    </ScalarVariable>
+    <!-- 3 --><ScalarVariable name="tank.width" valueReference="3" description="inner breadth along y (in 2D the width the per-width forces are scaled by)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.005"/>
+    </ScalarVariable>
+    <!-- 4 --><ScalarVariable name="tank.height" valueReference="4" description="inner height along z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.0072"/>
+    </ScalarVariable>
+    <!-- 5 --><ScalarVariable name="fill.height" valueReference="5" description="still liquid depth" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.0036"/>
+    </ScalarVariable>
+    <!-- 6 --><ScalarVariable name="fluid.density" valueReference="6" description="liquid density rho0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0" start="998"/>
+    </ScalarVariable>
+    <!-- 7 --><ScalarVariable name="fluid.viscosity" valueReference="7" description="kinematic viscosity nu" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2/s" min="0" max="1" start="0.000001"/>
+    </ScalarVariable>
+    <!-- 8 --><ScalarVariable name="fluid.sound_speed" valueReference="8" description="artificial sound speed c0; 0 = the Mach rule c0 = fluid.mach_factor sqrt(g fill.height)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 9 --><ScalarVariable name="fluid.mach_factor" valueReference="9" description="c0 over the largest expected liquid speed (Mach rule)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="10"/>
+    </ScalarVariable>
+    <!-- 10 --><ScalarVariable name="numerics.dx" valueReference="10" description="initial particle spacing" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.0002"/>
+    </ScalarVariable>
+    <!-- 11 --><ScalarVariable name="numerics.h_over_dx" valueReference="11" description="smoothing length over particle spacing" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1" max="3" start="2"/>
+    </ScalarVariable>
+    <!-- 12 --><ScalarVariable name="numerics.delta" valueReference="12" description="delta-SPH density diffusion coefficient (0 = off)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.1"/>
+    </ScalarVariable>
+    <!-- 13 --><ScalarVariable name="numerics.alpha" valueReference="13" description="Monaghan artificial viscosity coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="10" start="0.01"/>
+    </ScalarVariable>
+    <!-- 14 --><ScalarVariable name="numerics.threads" valueReference="14" description="worker threads of this instance; 0 = every core" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 15 --><ScalarVariable name="physics.pressure" valueReference="15" description="pressure gradient term" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 16 --><ScalarVariable name="physics.artificial_viscosity" valueReference="16" description="artificial viscosity term" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 17 --><ScalarVariable name="physics.laminar_viscosity" valueReference="17" description="laminar viscosity term" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 18 --><ScalarVariable name="physics.body_force" valueReference="18" description="gravity and the tank's inertial force" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 19 --><ScalarVariable name="output.vtk_folder" valueReference="19" description="folder for ParaView particle snapshots particles_NNNNNN.vtp; empty = none" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- 20 --><ScalarVariable name="output.vtk_interval" valueReference="20" description="time between particle snapshots; 0 = none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 21 --><ScalarVariable name="motion.free_decay_amplitude" valueReference="21" description="initial free-surface tilt eta = A cos(pi x / tank.length) of a free-decay test; 0 = liquid at rest" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 22 --><ScalarVariable name="tank.acceleration.x" valueReference="100" description="tank acceleration along x (tank axes)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 23 --><ScalarVariable name="tank.acceleration.y" valueReference="101" description="tank acceleration along y (tank axes; no effect in 2D)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 24 --><ScalarVariable name="tank.acceleration.z" valueReference="102" description="tank acceleration along z, up (tank axes)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 25 --><ScalarVariable name="force.x" valueReference="200" description="total force of the liquid on the tank along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 26 --><ScalarVariable name="force.y" valueReference="201" description="total force of the liquid on the tank along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 27 --><ScalarVariable name="force.z" valueReference="202" description="total force of the liquid on the tank along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 28 --><ScalarVariable name="sloshing_force.x" valueReference="203" description="force.x minus that of the liquid frozen rigid, m (g - a)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 29 --><ScalarVariable name="sloshing_force.y" valueReference="204" description="force.y minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 30 --><ScalarVariable name="sloshing_force.z" valueReference="205" description="force.z minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 31 --><ScalarVariable name="moment.x" valueReference="206" description="moment of the liquid's force about the tank origin, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 32 --><ScalarVariable name="moment.y" valueReference="207" description="moment of the liquid's force about the tank origin, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 33 --><ScalarVariable name="moment.z" valueReference="208" description="moment of the liquid's force about the tank origin, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 34 --><ScalarVariable name="kinetic_energy" valueReference="209" description="kinetic energy of the liquid relative to the tank" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 35 --><ScalarVariable name="probe_left.elevation" valueReference="210" description="free-surface elevation above the still level 5 % of the length in from the left wall (x = 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 36 --><ScalarVariable name="probe_right.elevation" valueReference="211" description="free-surface elevation above the still level 5 % of the length in from the right wall" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 37 --><ScalarVariable name="solver.dt" valueReference="212" description="size of the last internal time step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 38 --><ScalarVariable name="solver.steps" valueReference="213" description="internal time steps since the start" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

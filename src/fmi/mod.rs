@@ -1,0 +1,28 @@
+//! The FMI 2.0 Co-Simulation interface of the solver, shipped as `SloshingTank.fmu`.
+//!
+//! The FMI layer drives a `Simulation` of a `Scene` and reads its `Diagnostics`; it knows
+//! nothing of the SPH scheme. `variables` is the one table of the FMU's variables, from which
+//! `model_description` and `documentation` are written; `instance` is the state machine and
+//! the stepping, safe Rust; `exports` is the C boundary, the only place with `unsafe`;
+//! `package` zips the FMU.
+
+pub mod c_types;
+pub mod documentation;
+pub mod exports;
+pub mod fmu_state;
+pub mod instance;
+pub mod model_description;
+pub mod package;
+pub mod variables;
+
+pub const MODEL_IDENTIFIER: &str = "SloshingTank";
+
+/// Shared by the code and modelDescription.xml; fmi2Instantiate refuses any other.
+pub const GUID: &str = "{5b0c2f7e-1d4a-4e8b-9c3f-7a61d2e8b940}";
+
+/// (name, description) of each log category, in the order of `instance::Category`.
+pub const LOG_CATEGORIES: [(&str, &str); 3] = [
+    ("logStatusError", "errors: illegal calls, invalid values, unstable steps"),
+    ("logStatusWarning", "warnings: snapshots that could not be written"),
+    ("logSolver", "per communication step: internal steps, last dt and what limited it, density deviation"),
+];

@@ -1,0 +1,247 @@
+//! The one table of the FMU's variables: the model description, the documentation and the
+//! get/set functions are all generated from it.
+
+use crate::diagnostics::Diagnostics;
+use crate::scene::{Motion, Scene};
+
+/// Everything a variable can be bound to: the scene (parameters), the VTK folder, the inputs
+/// and the outputs of the last communication point.
+#[derive(Clone, Debug, Default)]
+pub struct Values {
+    pub scene: Scene,
+    /// Folder for particle snapshots; empty = none.
+    pub vtk_folder: String,
+    /// Tank acceleration a_x, a_y, a_z [m/s^2].
+    pub acceleration: [f64; 3],
+    /// None until the simulation is built at ExitInitializationMode.
+    pub outputs: Option<Diagnostics>,
+}
+
+impl Values {
+    /// An output of the last communication point; 0 before the first one.
+    fn output(&self, read: impl Fn(&Diagnostics) -> f64) -> f64 {
+        self.outputs.as_ref().map_or(0.0, read)
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Discrete,
+    Continuous,
+}
+
+/// How a variable is read and written; `set` is None for outputs.
+#[derive(Clone, Copy)]
+pub enum Access {
+    Real { get: fn(&Values) -> f64, set: Option<fn(&mut Values, f64)> },
+    Integer { get: fn(&Values) -> i32, set: Option<fn(&mut Values, i32)> },
+    Boolean { get: fn(&Values) -> bool, set: Option<fn(&mut Values, bool)> },
+    String { get: fn(&Values) -> &str, set: Option<fn(&mut Values, &str)> },
+}
+
+pub struct Variable {
+    pub name: &'static str,
+    pub value_reference: u32,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub unit: Option<&'static str>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: &'static str,
+    /// The `Scene::validate` field name when it differs from `name`.
+    pub scene_field: Option<&'static str>,
+    pub access: Access,
+}
+
+impl Variable {
+    /// The FMI `initial` attribute: parameters are exact, outputs calculated, inputs have none.
+    pub fn initial(&self) -> Option<&'static str> {
+        match self.causality {
+            Causality::Parameter => Some("exact"),
+            Causality::Output => Some("calculated"),
+            Causality::Input => None,
+        }
+    }
+
+    /// The start value as XML text, read from the default values; outputs have none.
+    pub fn start(&self) -> Option<String> {
+        if self.causality == Causality::Output {
+            return None;
+        }
+        let defaults = Values::default();
+        Some(match self.access {
+            Access::Real { get, .. } => get(&defaults).to_string(),
+            Access::Integer { get, .. } => get(&defaults).to_string(),
+            Access::Boolean { get, .. } => get(&defaults).to_string(),
+            Access::String { get, .. } => get(&defaults).to_string(),
+        })
+    }
+
+    pub fn type_name(&self) -> &'static str {
+        match self.access {
+            Access::Real { .. } => "Real",
+            Access::Integer { .. } => "Integer",
+            Access::Boolean { .. } => "Boolean",
+            Access::String { .. } => "String",
+        }
+    }
+}
+
+/// A fixed parameter.
+const fn parameter(name: &'static str, value_reference: u32, unit: Option<&'static str>, min: Option<f64>, max: Option<f64>, description: &'static str, access: Access) -> Variable {
+    Variable { name, value_reference, causality: Causality::Parameter, variability: Variability::Fixed, unit, min, max, description, scene_field: None, access }
+}
+
+const fn input(name: &'static str, value_reference: u32, unit: &'static str, description: &'static str, access: Access) -> Variable {
+    Variable { name, value_reference, causality: Causality::Input, variability: Variability::Continuous, unit: Some(unit), min: None, max: None, description, scene_field: None, access }
+}
+
+const fn output(name: &'static str, value_reference: u32, unit: Option<&'static str>, description: &'static str, access: Access) -> Variable {
+    let variability = if matches!(access, Access::Real { .. }) { Variability::Continuous } else { Variability::Discrete };
+    Variable { name, value_reference, causality: Causality::Output, variability, unit, min: None, max: None, description, scene_field: None, access }
+}
+
+/// Read-write access to a place in `Values` of type f64, i32-convertible or bool.
+macro_rules! real {
+    ($($place:tt)+) => { Access::Real { get: |v| v.$($place)+, set: Some(|v, x| v.$($place)+ = x) } };
+}
+macro_rules! boolean {
+    ($($place:tt)+) => { Access::Boolean { get: |v| v.$($place)+, set: Some(|v, x| v.$($place)+ = x) } };
+}
+/// A read-only Real output of the diagnostics.
+macro_rules! real_output {
+    ($($field:tt)+) => { Access::Real { get: |v| v.output(|d| d.$($field)+), set: None } };
+}
+
+const M: Option<&str> = Some("m");
+const NO_UNIT: Option<&str> = None;
+const ZERO: Option<f64> = Some(0.0);
+
+pub static VARIABLES: &[Variable] = &[
+    parameter("dimension", 1, NO_UNIT, Some(2.0), Some(3.0), "2: a vertical x-z slice (forces per unit width times tank.width); 3: the full tank", Access::Integer {
+        get: |v| v.scene.dimension as i32,
+        // The table's min/max has been checked before a setter runs, so x is 2 or 3.
+        set: Some(|v, x| v.scene.dimension = x as usize),
+    }),
+    parameter("tank.length", 2, M, ZERO, None, "inner length of the tank along x", real!(scene.tank.length)),
+    parameter("tank.width", 3, M, ZERO, None, "inner breadth along y (in 2D the width the per-width forces are scaled by)", real!(scene.tank.width)),
+    parameter("tank.height", 4, M, ZERO, None, "inner height along z", real!(scene.tank.height)),
+    parameter("fill.height", 5, M, ZERO, None, "still liquid depth", real!(scene.fill.height)),
+    parameter("fluid.density", 6, Some("kg/m3"), ZERO, None, "liquid density rho0", real!(scene.fluid.density)),
+    parameter("fluid.viscosity", 7, Some("m2/s"), ZERO, Some(1.0), "kinematic viscosity nu", real!(scene.fluid.viscosity)),
+    parameter("fluid.sound_speed", 8, Some("m/s"), ZERO, None, "artificial sound speed c0; 0 = the Mach rule c0 = fluid.mach_factor sqrt(g fill.height)", Access::Real {
+        get: |v| v.scene.fluid.sound_speed.unwrap_or(0.0),
+        set: Some(|v, x| v.scene.fluid.sound_speed = (x != 0.0).then_some(x)),
+    }),
+    parameter("fluid.mach_factor", 9, NO_UNIT, ZERO, None, "c0 over the largest expected liquid speed (Mach rule)", real!(scene.fluid.mach_factor)),
+    parameter("numerics.dx", 10, M, ZERO, None, "initial particle spacing", real!(scene.numerics.dx)),
+    parameter("numerics.h_over_dx", 11, NO_UNIT, Some(1.0), Some(3.0), "smoothing length over particle spacing", real!(scene.numerics.h_over_dx)),
+    parameter("numerics.delta", 12, NO_UNIT, ZERO, Some(1.0), "delta-SPH density diffusion coefficient (0 = off)", real!(scene.numerics.delta)),
+    parameter("numerics.alpha", 13, NO_UNIT, ZERO, Some(10.0), "Monaghan artificial viscosity coefficient", real!(scene.numerics.alpha)),
+    parameter("numerics.threads", 14, NO_UNIT, ZERO, None, "worker threads of this instance; 0 = every core", Access::Integer {
+        get: |v| v.scene.numerics.threads as i32,
+        // min = 0 has been checked before a setter runs.
+        set: Some(|v, x| v.scene.numerics.threads = x as usize),
+    }),
+    parameter("physics.pressure", 15, NO_UNIT, None, None, "pressure gradient term", boolean!(scene.physics.pressure)),
+    parameter("physics.artificial_viscosity", 16, NO_UNIT, None, None, "artificial viscosity term", boolean!(scene.physics.artificial_viscosity)),
+    parameter("physics.laminar_viscosity", 17, NO_UNIT, None, None, "laminar viscosity term", boolean!(scene.physics.laminar_viscosity)),
+    parameter("physics.body_force", 18, NO_UNIT, None, None, "gravity and the tank's inertial force", boolean!(scene.physics.body_force)),
+    parameter("output.vtk_folder", 19, NO_UNIT, None, None, "folder for ParaView particle snapshots particles_NNNNNN.vtp; empty = none", Access::String {
+        get: |v| &v.vtk_folder,
+        set: Some(|v, x| v.vtk_folder = x.to_owned()),
+    }),
+    parameter("output.vtk_interval", 20, Some("s"), ZERO, None, "time between particle snapshots; 0 = none", real!(scene.output.vtk_interval)),
+    Variable {
+        scene_field: Some("motion.amplitude"),
+        ..parameter("motion.free_decay_amplitude", 21, M, None, None, "initial free-surface tilt eta = A cos(pi x / tank.length) of a free-decay test; 0 = liquid at rest", Access::Real {
+            get: |v| match v.scene.motion {
+                Motion::FreeDecay { amplitude } => amplitude,
+                _ => 0.0,
+            },
+            set: Some(|v, x| v.scene.motion = if x == 0.0 { Motion::None } else { Motion::FreeDecay { amplitude: x } }),
+        })
+    },
+    input("tank.acceleration.x", 100, "m/s2", "tank acceleration along x (tank axes)", real!(acceleration[0])),
+    input("tank.acceleration.y", 101, "m/s2", "tank acceleration along y (tank axes; no effect in 2D)", real!(acceleration[1])),
+    input("tank.acceleration.z", 102, "m/s2", "tank acceleration along z, up (tank axes)", real!(acceleration[2])),
+    output("force.x", 200, Some("N"), "total force of the liquid on the tank along x", real_output!(force.x)),
+    output("force.y", 201, Some("N"), "total force of the liquid on the tank along y", real_output!(force.y)),
+    output("force.z", 202, Some("N"), "total force of the liquid on the tank along z", real_output!(force.z)),
+    output("sloshing_force.x", 203, Some("N"), "force.x minus that of the liquid frozen rigid, m (g - a)", real_output!(sloshing_force.x)),
+    output("sloshing_force.y", 204, Some("N"), "force.y minus that of the liquid frozen rigid", real_output!(sloshing_force.y)),
+    output("sloshing_force.z", 205, Some("N"), "force.z minus that of the liquid frozen rigid", real_output!(sloshing_force.z)),
+    output("moment.x", 206, Some("N.m"), "moment of the liquid's force about the tank origin, x", real_output!(moment.x)),
+    output("moment.y", 207, Some("N.m"), "moment of the liquid's force about the tank origin, y", real_output!(moment.y)),
+    output("moment.z", 208, Some("N.m"), "moment of the liquid's force about the tank origin, z", real_output!(moment.z)),
+    output("kinetic_energy", 209, Some("J"), "kinetic energy of the liquid relative to the tank", real_output!(kinetic_energy)),
+    output("probe_left.elevation", 210, M, "free-surface elevation above the still level 5 % of the length in from the left wall (x = 0)", real_output!(probes[0])),
+    output("probe_right.elevation", 211, M, "free-surface elevation above the still level 5 % of the length in from the right wall", real_output!(probes[1])),
+    output("solver.dt", 212, Some("s"), "size of the last internal time step", real_output!(dt)),
+    output("solver.steps", 213, NO_UNIT, "internal time steps since the start", Access::Integer {
+        get: |v| v.outputs.as_ref().map_or(0, |d| i32::try_from(d.steps).unwrap_or(i32::MAX)),
+        set: None,
+    }),
+];
+
+pub fn by_value_reference(value_reference: u32) -> Option<&'static Variable> {
+    VARIABLES.iter().find(|v| v.value_reference == value_reference)
+}
+
+/// The FMI variable that sets a field named by `Scene::validate`.
+pub fn name_of_scene_field(field: &str) -> Option<&'static str> {
+    VARIABLES.iter().find(|v| v.scene_field.unwrap_or(v.name) == field).map(|v| v.name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::HashSet;
+
+    #[test]
+    fn names_and_value_references_are_unique() {
+        assert_eq!(VARIABLES.iter().map(|v| v.name).collect::<HashSet<_>>().len(), VARIABLES.len());
+        assert_eq!(VARIABLES.iter().map(|v| v.value_reference).collect::<HashSet<_>>().len(), VARIABLES.len());
+    }
+
+    #[test]
+    fn setters_write_what_getters_read() {
+        let mut values = Values::default();
+        for v in VARIABLES {
+            match v.access {
+                Access::Real { get, set: Some(set) } => {
+                    set(&mut values, 0.5);
+                    assert_eq!(get(&values), 0.5, "{}", v.name);
+                }
+                Access::Integer { get, set: Some(set) } => {
+                    set(&mut values, 3);
+                    assert_eq!(get(&values), 3, "{}", v.name);
+                }
+                Access::Boolean { get, set: Some(set) } => {
+                    set(&mut values, false);
+                    assert!(!get(&values), "{}", v.name);
+                }
+                Access::String { get, set: Some(set) } => {
+                    set(&mut values, "out");
+                    assert_eq!(get(&values), "out", "{}", v.name);
+                }
+                _ => assert_eq!(v.causality, Causality::Output, "{} has no setter", v.name),
+            }
+        }
+    }
+
+    #[test]
+    fn every_parameter_of_the_scene_is_named_back() {
+        assert_eq!(name_of_scene_field("tank.length"), Some("tank.length"));
+        assert_eq!(name_of_scene_field("motion.amplitude"), Some("motion.free_decay_amplitude"));
+        assert_eq!(name_of_scene_field("numerics.cfl"), None);
+    }
+}
