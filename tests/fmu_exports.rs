@@ -1,0 +1,328 @@
+//! The FMU through its C functions, called as an importer calls them: instantiation and its
+//! refusals, the state machine, stepping a coarse default tank, FMU state round trips, invalid
+//! parameters and inputs.
+
+use slosh::fmi::GUID;
+use slosh::fmi::c_types::*;
+use slosh::fmi::exports::*;
+use slosh::fmi::variables::VARIABLES;
+use std::ffi::{CStr, CString, c_char};
+use std::ptr::{null, null_mut};
+use std::sync::Mutex;
+
+/// Messages logged to one instance: (status, category, message).
+type Log = Mutex<Vec<(fmi2Status, String, String)>>;
+
+/// A logger with the logger's fixed arguments and the one string the FMU passes for "%s".
+extern "C" fn record(environment: fmi2ComponentEnvironment, _name: fmi2String, status: fmi2Status, category: fmi2String, format: fmi2String, message: fmi2String) {
+    // SAFETY: the environment is the Log of `Fmu::instantiate`, which outlives the instance;
+    // the strings are NUL-terminated for the call.
+    unsafe {
+        assert_eq!(CStr::from_ptr(format).to_str().unwrap(), "%s");
+        let log = &*(environment as *const Log);
+        let text = |s: fmi2String| CStr::from_ptr(s).to_string_lossy().into_owned();
+        log.lock().unwrap().push((status, text(category), text(message)));
+    }
+}
+
+fn callbacks(log: &Log) -> fmi2CallbackFunctions {
+    type Fixed = extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, fmi2String);
+    // SAFETY: on the C calling convention of this platform a variadic call with one pointer
+    // argument after the format reaches a function with that argument fixed (as ctypes-based
+    // importers such as fmpy rely on).
+    let logger = unsafe { std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(record) };
+    fmi2CallbackFunctions { logger: Some(logger), allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: log as *const Log as *mut _ }
+}
+
+fn vr(name: &str) -> fmi2ValueReference {
+    VARIABLES.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
+}
+
+const OUTPUTS: [&str; 13] = [
+    "force.x",
+    "force.y",
+    "force.z",
+    "sloshing_force.x",
+    "sloshing_force.y",
+    "sloshing_force.z",
+    "moment.x",
+    "moment.y",
+    "moment.z",
+    "kinetic_energy",
+    "probe_left.elevation",
+    "probe_right.elevation",
+    "solver.dt",
+];
+
+struct Fmu {
+    c: fmi2Component,
+    log: Box<Log>,
+}
+
+impl Fmu {
+    fn instantiate(name: &str, guid: &str, fmu_type: fmi2Type) -> (fmi2Component, Box<Log>) {
+        let log = Box::new(Log::default());
+        let functions = callbacks(&log);
+        let (name, guid) = (CString::new(name).unwrap(), CString::new(guid).unwrap());
+        let resources = c"file:///tmp/slosh%20fmu/resources";
+        // SAFETY: valid strings and callbacks; the log outlives the instance.
+        let c = unsafe { fmi2Instantiate(name.as_ptr(), fmu_type, guid.as_ptr(), resources.as_ptr(), &functions, fmi2False, fmi2False) };
+        (c, log)
+    }
+
+    fn new() -> Self {
+        let (c, log) = Self::instantiate("tank", GUID, fmi2CoSimulation);
+        assert!(!c.is_null());
+        Self { c, log }
+    }
+
+    /// A coarse default tank (162 fluid particles), initialised at t = 0 with a_x = `a_x`.
+    fn initialised(a_x: f64) -> Self {
+        let fmu = Self::new();
+        assert_eq!(fmu.set_real("numerics.dx", 4e-4), fmi2OK);
+        // SAFETY: a live instance.
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(fmu.c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
+            assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+        }
+        assert_eq!(fmu.set_real("tank.acceleration.x", a_x), fmi2OK);
+        // SAFETY: a live instance.
+        assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, fmi2OK, "{:?}", fmu.messages());
+        fmu
+    }
+
+    fn set_real(&self, name: &str, value: f64) -> fmi2Status {
+        // SAFETY: one-element arrays.
+        unsafe { fmi2SetReal(self.c, &vr(name), 1, &value) }
+    }
+
+    fn get_real(&self, name: &str) -> f64 {
+        let mut value = f64::NAN;
+        // SAFETY: one-element arrays.
+        assert_eq!(unsafe { fmi2GetReal(self.c, &vr(name), 1, &mut value) }, fmi2OK);
+        value
+    }
+
+    fn outputs(&self) -> Vec<f64> {
+        OUTPUTS.iter().map(|name| self.get_real(name)).collect()
+    }
+
+    fn step(&self, t: f64, h: f64) -> fmi2Status {
+        // SAFETY: a live instance.
+        unsafe { fmi2DoStep(self.c, t, h, fmi2True) }
+    }
+
+    /// Steps of 1 ms from `t0`, a_x set to `a_x(k)` before step k; the outputs after each.
+    fn run(&self, t0: f64, steps: usize, a_x: impl Fn(usize) -> f64) -> Vec<Vec<f64>> {
+        (0..steps)
+            .map(|k| {
+                assert_eq!(self.set_real("tank.acceleration.x", a_x(k)), fmi2OK);
+                assert_eq!(self.step(t0 + k as f64 * 1e-3, 1e-3), fmi2OK, "{:?}", self.messages());
+                self.outputs()
+            })
+            .collect()
+    }
+
+    fn messages(&self) -> Vec<String> {
+        self.log.lock().unwrap().iter().map(|(_, category, message)| format!("[{category}] {message}")).collect()
+    }
+
+    fn logged(&self, text: &str) -> bool {
+        self.messages().iter().any(|m| m.contains(text))
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        // SAFETY: the instance is freed once, here.
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+#[test]
+fn version_and_platform() {
+    // SAFETY: the functions return static C strings.
+    unsafe {
+        assert_eq!(CStr::from_ptr(fmi2GetVersion()), c"2.0");
+        assert_eq!(CStr::from_ptr(fmi2GetTypesPlatform()), c"default");
+    }
+}
+
+#[test]
+fn instantiate_refuses_what_it_cannot_serve_and_says_why() {
+    let (c, log) = Fmu::instantiate("tank", "{00000000-0000-0000-0000-000000000000}", fmi2CoSimulation);
+    assert!(c.is_null());
+    assert!(log.lock().unwrap()[0].2.contains("GUID"));
+    let (c, log) = Fmu::instantiate("", GUID, fmi2CoSimulation);
+    assert!(c.is_null());
+    assert!(log.lock().unwrap()[0].2.contains("instance name is empty"));
+    let (c, log) = Fmu::instantiate("tank", GUID, 0);
+    assert!(c.is_null());
+    assert!(log.lock().unwrap()[0].2.contains("ModelExchange"));
+    // SAFETY: NULL callbacks are what is being refused.
+    let c = unsafe { fmi2Instantiate(c"tank".as_ptr(), fmi2CoSimulation, CString::new(GUID).unwrap().as_ptr(), null(), null(), fmi2False, fmi2False) };
+    assert!(c.is_null());
+}
+
+#[test]
+fn steps_give_the_loads_of_the_tank() {
+    let fmu = Fmu::initialised(0.0);
+    let weight = fmu.get_real("force.z");
+    assert!(weight < 0.0, "the liquid presses the floor down: {weight}");
+    let rows = fmu.run(0.0, 3, |_| 2.0);
+    let last = rows.last().unwrap();
+    assert!(last.iter().all(|v| v.is_finite()));
+    assert!(fmu.get_real("force.x") < 0.0, "accelerated in +x, the liquid pushes the tank back");
+    let mut steps = 0;
+    // SAFETY: one-element arrays.
+    assert_eq!(unsafe { fmi2GetInteger(fmu.c, &vr("solver.steps"), 1, &mut steps) }, fmi2OK);
+    assert!(steps >= 3);
+    let mut time = 0.0;
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi2GetRealStatus(fmu.c, fmi2LastSuccessfulTime, &mut time) }, fmi2OK);
+    assert!((time - 3e-3).abs() < 1e-15);
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi2Terminate(fmu.c) }, fmi2OK);
+}
+
+#[test]
+fn a_restored_state_repeats_the_outputs_bit_for_bit() {
+    let fmu = Fmu::initialised(1.0);
+    fmu.run(0.0, 1, |_| 1.0);
+    let mut state: fmi2FMUstate = null_mut();
+    // SAFETY: `state` is NULL, so a new state is made.
+    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut state) }, fmi2OK);
+    let a_x = |k: usize| [0.5, -1.5][k];
+    let first = fmu.run(1e-3, 2, a_x);
+    // SAFETY: a state of this instance.
+    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, state) }, fmi2OK);
+    assert_eq!(fmu.run(1e-3, 2, a_x), first);
+
+    // The serialised state, deserialised into another instance, continues the same way.
+    let mut size = 0;
+    // SAFETY: a state of this instance; `bytes` has the size asked for.
+    let bytes = unsafe {
+        assert_eq!(fmi2SerializedFMUstateSize(fmu.c, state, &mut size), fmi2OK);
+        let mut bytes = vec![0 as c_char; size];
+        assert_eq!(fmi2SerializeFMUstate(fmu.c, state, bytes.as_mut_ptr(), size), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(fmu.c, &mut state), fmi2OK);
+        assert!(state.is_null());
+        bytes
+    };
+    let other = Fmu::initialised(0.0);
+    let mut restored: fmi2FMUstate = null_mut();
+    // SAFETY: the bytes of fmi2SerializeFMUstate; `restored` is NULL, so a new state is made.
+    unsafe {
+        assert_eq!(fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), size, &mut restored), fmi2OK);
+        assert_eq!(fmi2SetFMUstate(other.c, restored), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(other.c, &mut restored), fmi2OK);
+    }
+    assert_eq!(other.run(1e-3, 2, a_x), first);
+    // SAFETY: three bytes are not a state.
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), 3, &mut restored) }, fmi2Error);
+}
+
+#[test]
+fn calls_out_of_sequence_are_refused() {
+    let fmu = Fmu::new();
+    assert_eq!(fmu.step(0.0, 1e-3), fmi2Error);
+    assert!(fmu.logged("fmi2DoStep: illegal call sequence"), "{:?}", fmu.messages());
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, fmi2Error);
+    let fmu = Fmu::initialised(0.0);
+    assert_eq!(fmu.set_real("tank.length", 0.01), fmi2Error);
+    assert!(fmu.logged("tank.length is a fixed parameter"));
+    assert_eq!(fmu.set_real("force.x", 1.0), fmi2Error);
+    assert_eq!(fmu.step(0.5, 1e-3), fmi2Error);
+    assert!(fmu.logged("currentCommunicationPoint = 0.5 s but the FMU is at 0 s"));
+    assert_eq!(fmu.step(0.0, 0.0), fmi2Error);
+    // SAFETY: one-element arrays; Unsupported functions say so.
+    unsafe {
+        assert_eq!(fmi2SetRealInputDerivatives(fmu.c, &vr("tank.acceleration.x"), 1, &2, &1.0), fmi2Error);
+        assert_eq!(fmi2CancelStep(fmu.c), fmi2Error);
+        assert_eq!(fmi2GetDirectionalDerivative(fmu.c, null(), 0, null(), 0, null(), null_mut()), fmi2Error);
+        assert_eq!(fmi2GetRealOutputDerivatives(fmu.c, null(), 0, null(), null_mut()), fmi2Error);
+    }
+    assert!(fmu.logged("fmi2CancelStep is not supported"));
+}
+
+#[test]
+fn an_invalid_parameter_fails_initialisation_naming_the_variable() {
+    for (name, value) in [("fill.height", 0.01), ("motion.free_decay_amplitude", 0.01)] {
+        let fmu = Fmu::new();
+        assert_eq!(fmu.set_real(name, value), fmi2OK);
+        // SAFETY: a live instance.
+        unsafe {
+            assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+            assert_eq!(fmi2ExitInitializationMode(fmu.c), fmi2Error);
+        }
+        assert!(fmu.logged(&format!("invalid parameter {name} = {value}")), "{:?}", fmu.messages());
+    }
+    let fmu = Fmu::new();
+    let four = 4;
+    // SAFETY: one-element arrays.
+    assert_eq!(unsafe { fmi2SetInteger(fmu.c, &vr("dimension"), 1, &four) }, fmi2Error);
+    assert!(fmu.logged("dimension = 4 is outside [2, 3]"));
+}
+
+#[test]
+fn a_nan_input_discards_the_step_and_terminates() {
+    let fmu = Fmu::initialised(0.0);
+    fmu.run(0.0, 1, |_| 0.0);
+    let before = fmu.outputs();
+    assert_eq!(fmu.set_real("tank.acceleration.x", f64::NAN), fmi2OK);
+    assert_eq!(fmu.step(1e-3, 1e-3), fmi2Discard);
+    assert!(fmu.logged("not finite"), "{:?}", fmu.messages());
+    let (mut terminated, mut time) = (fmi2False, f64::NAN);
+    // SAFETY: a live instance.
+    unsafe {
+        assert_eq!(fmi2GetBooleanStatus(fmu.c, fmi2Terminated, &mut terminated), fmi2OK);
+        assert_eq!(fmi2GetRealStatus(fmu.c, fmi2LastSuccessfulTime, &mut time), fmi2OK);
+    }
+    assert_eq!(terminated, fmi2True);
+    assert_eq!(time, 1e-3);
+    assert_eq!(fmu.outputs(), before, "the last good state is kept");
+    assert_eq!(fmu.step(1e-3, 1e-3), fmi2Error, "no step after a failed one");
+}
+
+#[test]
+fn reset_restores_the_start_values() {
+    let fmu = Fmu::initialised(0.0);
+    fmu.run(0.0, 1, |_| 0.0);
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi2Reset(fmu.c) }, fmi2OK);
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi2EnterInitializationMode(fmu.c) }, fmi2OK);
+    assert_eq!(fmu.get_real("numerics.dx"), 2e-4);
+    assert_eq!(fmu.get_real("tank.acceleration.x"), 0.0);
+}
+
+#[test]
+fn strings_are_copied_in_and_owned_by_the_instance_out() {
+    let fmu = Fmu::new();
+    let folder = CString::new("/tmp/slosh-vtk").unwrap();
+    // SAFETY: one-element arrays; the string lives through the call.
+    assert_eq!(unsafe { fmi2SetString(fmu.c, &vr("output.vtk_folder"), 1, &folder.as_ptr()) }, fmi2OK);
+    drop(folder);
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi2EnterInitializationMode(fmu.c) }, fmi2OK);
+    let mut value: fmi2String = null();
+    // SAFETY: one-element arrays; the returned string is the instance's until its next call.
+    unsafe {
+        assert_eq!(fmi2GetString(fmu.c, &vr("output.vtk_folder"), 1, &mut value), fmi2OK);
+        assert_eq!(CStr::from_ptr(value), c"/tmp/slosh-vtk");
+    }
+}
+
+#[test]
+fn debug_logging_reports_each_step_under_log_solver() {
+    let fmu = Fmu::initialised(0.0);
+    let categories = [c"logSolver".as_ptr()];
+    // SAFETY: one category string.
+    assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, fmi2True, 1, categories.as_ptr()) }, fmi2OK);
+    fmu.run(0.0, 1, |_| 0.0);
+    assert!(fmu.logged("[logSolver] step to t = 0.001 s"), "{:?}", fmu.messages());
+    let unknown = [c"logNothing".as_ptr()];
+    // SAFETY: one category string.
+    assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, fmi2True, 1, unknown.as_ptr()) }, fmi2Error);
+}
