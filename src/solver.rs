@@ -221,7 +221,7 @@ impl<const D: usize> Solver<D> {
             evaluate(config, state, scratch, &kinematics, 0.0);
         });
         state.diffusion_previous.clone_from(&state.diffusion);
-        state.limits = limits(config, state);
+        state.limits = pool.install(|| limits(config, state));
         solver.trial = solver.state.clone();
         Ok(solver)
     }
@@ -344,7 +344,9 @@ impl<const D: usize> Solver<D> {
         trial.time = t_new;
         trial.steps += 1;
         trial.last_dt = dt;
-        trial.limits = limits(config, trial);
+        // In the instance's pool: outside it rayon would start its global pool, whose threads
+        // outlive the solver.
+        trial.limits = pool.install(|| limits(config, trial));
         std::mem::swap(state, trial);
         Ok(())
     }
