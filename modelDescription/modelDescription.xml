@@ -73,7 +73,7 @@
     <!-- 18 --><ScalarVariable name="physics.body_force" valueReference="18" description="gravity and the tank's inertial force" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 19 --><ScalarVariable name="output.vtk_folder" valueReference="19" description="folder for ParaView particle snapshots particles_NNNNNN.vtp; empty = none" causality="parameter" variability="fixed" initial="exact">
+    <!-- 19 --><ScalarVariable name="output.vtk_folder" valueReference="19" description="folder for ParaView particle snapshots particles_NNNNNN.vtp, NNNNNN = t / output.vtk_interval; empty = none" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- 20 --><ScalarVariable name="output.vtk_interval" valueReference="20" description="time between particle snapshots; 0 = none" causality="parameter" variability="fixed" initial="exact">

@@ -326,3 +326,44 @@ fn debug_logging_reports_each_step_under_log_solver() {
     // SAFETY: one category string.
     assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, fmi2True, 1, unknown.as_ptr()) }, fmi2Error);
 }
+
+#[test]
+fn input_derivatives_ramp_the_input_over_one_step_only() {
+    use slosh::simulation::{Simulation, TankKinematics};
+    let (a0, rate) = (1.0, 400.0);
+    let fmu = Fmu::initialised(a0);
+    // SAFETY: one-element arrays.
+    assert_eq!(unsafe { fmi2SetRealInputDerivatives(fmu.c, &vr("tank.acceleration.x"), 1, &1, &rate) }, fmi2OK);
+    let ramped = fmu.run(0.0, 1, |_| a0).remove(0);
+    let held = fmu.run(1e-3, 1, |_| a0).remove(0);
+
+    let mut scene = slosh::scene::Scene::default();
+    scene.numerics.dx = 4e-4;
+    let at = |a: f64| TankKinematics { acceleration: nalgebra::Vector3::new(a, 0.0, 0.0) };
+    let mut simulation = Simulation::new(&scene, at(a0)).unwrap();
+    simulation.advance_to(1e-3, &|t| at(a0 + rate * t)).unwrap();
+    assert_eq!(ramped[0], simulation.diagnostics().force.x);
+    simulation.advance_to(2e-3, &|_| at(a0)).unwrap();
+    assert_eq!(held[0], simulation.diagnostics().force.x, "the derivative is cleared after its step");
+}
+
+#[test]
+fn particle_snapshots_are_written_at_their_interval() {
+    let folder = std::env::temp_dir().join(format!("slosh-fmu-vtk-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&folder);
+    let fmu = Fmu::new();
+    let path = CString::new(folder.to_str().unwrap()).unwrap();
+    // SAFETY: one-element arrays; the string lives through the call.
+    assert_eq!(unsafe { fmi2SetString(fmu.c, &vr("output.vtk_folder"), 1, &path.as_ptr()) }, fmi2OK);
+    assert_eq!(fmu.set_real("output.vtk_interval", 2e-3), fmi2OK);
+    assert_eq!(fmu.set_real("numerics.dx", 4e-4), fmi2OK);
+    // SAFETY: a live instance.
+    unsafe {
+        assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(fmu.c), fmi2OK);
+    }
+    fmu.run(0.0, 4, |_| 0.0);
+    let mut names: Vec<String> = std::fs::read_dir(&folder).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+    names.sort();
+    assert_eq!(names, ["particles_000000.vtp", "particles_000001.vtp", "particles_000002.vtp"]);
+}

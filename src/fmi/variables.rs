@@ -155,7 +155,7 @@ pub static VARIABLES: &[Variable] = &[
     parameter("physics.artificial_viscosity", 16, NO_UNIT, None, None, "artificial viscosity term", boolean!(scene.physics.artificial_viscosity)),
     parameter("physics.laminar_viscosity", 17, NO_UNIT, None, None, "laminar viscosity term", boolean!(scene.physics.laminar_viscosity)),
     parameter("physics.body_force", 18, NO_UNIT, None, None, "gravity and the tank's inertial force", boolean!(scene.physics.body_force)),
-    parameter("output.vtk_folder", 19, NO_UNIT, None, None, "folder for ParaView particle snapshots particles_NNNNNN.vtp; empty = none", Access::String {
+    parameter("output.vtk_folder", 19, NO_UNIT, None, None, "folder for ParaView particle snapshots particles_NNNNNN.vtp, NNNNNN = t / output.vtk_interval; empty = none", Access::String {
         get: |v| &v.vtk_folder,
         set: Some(|v, x| v.vtk_folder = x.to_owned()),
     }),
