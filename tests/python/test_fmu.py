@@ -128,21 +128,45 @@ def test_step_by_step_coupling_with_a_spring_mounted_tank(unzipped):
     assert np.isfinite(force) and force != 0.0
 
 
-def test_the_same_forces_as_slosh_run_under_the_same_held_table(fmu_path, tmp_path):
-    accelerations = [0.0, 1.5, 3.0, 3.0, -2.0, -2.0, 0.5, 0.0, 0.0]
-    table = surge_table(accelerations)
+ACCELERATIONS = [0.0, 1.5, 3.0, 3.0, -2.0, -2.0, 0.5, 0.0, 0.0]
+
+
+def slosh_run(table, interpolation, folder):
+    """The CLI's time series of the coarse tank driven by `table` as a scene motion table."""
     rows = ",\n".join(f"  [{float(t)!r}, {float(a)!r}, 0.0, 0.0]" for t, a, _, _ in table)
-    scene = tmp_path / "scene.toml"
+    scene = folder / "scene.toml"
     end = float(table["time"][-1])
-    scene.write_text(f'[numerics]\ndx = 4e-4\n\n[motion]\nkind = "table"\ninterpolation = "hold"\nrows = [\n{rows},\n]\n\n[output]\nend_time = {end!r}\ninterval = {STEP!r}\n')
-    subprocess.run([str(SLOSH), "run", str(scene), "--out", str(tmp_path / "out")], check=True, capture_output=True)
-    with open(tmp_path / "out" / "timeseries.csv") as f:
-        cli = list(csv.DictReader(f))
-    fmu = simulate(fmu_path, table)
-    assert len(cli) == len(fmu) == len(accelerations)
+    scene.write_text(f'[numerics]\ndx = 4e-4\n\n[motion]\nkind = "table"\ninterpolation = "{interpolation}"\nrows = [\n{rows},\n]\n\n[output]\nend_time = {end!r}\ninterval = {STEP!r}\n')
+    subprocess.run([str(SLOSH), "run", str(scene), "--out", str(folder / "out")], check=True, capture_output=True)
+    with open(folder / "out" / "timeseries.csv") as f:
+        return list(csv.DictReader(f))
+
+
+def assert_same_history(fmu, cli, rtol):
+    assert len(cli) == len(fmu)
     for name, column in COLUMNS.items():
         expected = np.array([float(row[column]) for row in cli])
-        np.testing.assert_allclose(fmu[name], expected, rtol=1e-12, atol=0.0, err_msg=name)
+        np.testing.assert_allclose(fmu[name], expected, rtol=rtol, atol=0.0, err_msg=name)
+
+
+def test_the_same_forces_as_slosh_run_under_the_same_held_table(fmu_path, tmp_path):
+    table = surge_table(ACCELERATIONS)
+    assert_same_history(simulate(fmu_path, table), slosh_run(table, "hold", tmp_path), rtol=1e-12)
+
+
+def test_input_derivatives_follow_a_linear_table(unzipped, tmp_path):
+    # With derivatives the FMU ramps each input over the step as the CLI interpolates the
+    # table; the two only round the slope differently. Stepped by hand: fmpy 0.3.32's
+    # simulate_fmu(set_input_derivatives=True) sizes its derivative buffer for 9 inputs.
+    table = surge_table(ACCELERATIONS)
+    slave = Slave(unzipped, "ramped")
+    rows = [slave.fmu.getReal([slave.vr[n] for n in OUTPUTS])]
+    for a, b in zip(ACCELERATIONS, ACCELERATIONS[1:]):
+        slave.fmu.setRealInputDerivatives([slave.vr["tank.acceleration.x"]], [1], [(b - a) / STEP])
+        rows.append(slave.step(a))
+    slave.close()
+    fmu = {name: np.array([row[i] for row in rows]) for i, name in enumerate(OUTPUTS)}
+    assert_same_history(fmu, slosh_run(table, "linear", tmp_path), rtol=1e-9)
 
 
 def test_a_restored_state_repeats_the_outputs(unzipped):
