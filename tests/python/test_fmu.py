@@ -111,6 +111,13 @@ def test_simulate_fmu_with_an_input_table_returns_every_output(fmu_path):
     assert result["force.x"][-1] < 0.0, "accelerated in +x, the liquid pushes the tank back"
 
 
+def test_a_nan_input_ends_the_simulation_at_the_last_good_state(fmu_path):
+    # fmi2Discard with fmi2Terminated set: fmpy stops instead of retrying the step forever.
+    result = simulate(fmu_path, surge_table([0.0, 1.0, np.nan, 0.0, 0.0]))
+    assert result["time"][-1] == pytest.approx(2 * STEP)
+    assert np.all(np.isfinite(result["force.x"]))
+
+
 def test_step_by_step_coupling_with_a_spring_mounted_tank(unzipped):
     # A tank of mass M on a spring k, moved by the liquid's force: the master integrates the
     # tank and feeds its acceleration back, one communication step behind.
