@@ -209,7 +209,15 @@ fn a_restored_state_repeats_the_outputs_bit_for_bit() {
         assert!(state.is_null());
         bytes
     };
-    let other = Fmu::initialised(0.0);
+    // Another instance, of other parameters: the state brings its own.
+    let other = Fmu::new();
+    assert_eq!(other.set_real("fill.height", 3e-3), fmi2OK);
+    assert_eq!(other.set_real("numerics.dx", 5e-4), fmi2OK);
+    // SAFETY: a live instance.
+    unsafe {
+        assert_eq!(fmi2EnterInitializationMode(other.c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(other.c), fmi2OK);
+    }
     let mut restored: fmi2FMUstate = null_mut();
     // SAFETY: the bytes of fmi2SerializeFMUstate; `restored` is NULL, so a new state is made.
     unsafe {
@@ -218,6 +226,7 @@ fn a_restored_state_repeats_the_outputs_bit_for_bit() {
         assert_eq!(fmi2FreeFMUstate(other.c, &mut restored), fmi2OK);
     }
     assert_eq!(other.run(1e-3, 2, a_x), first);
+    assert_eq!(other.get_real("fill.height"), 3.6e-3);
     // SAFETY: three bytes are not a state.
     assert_eq!(unsafe { fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), 3, &mut restored) }, fmi2Error);
 }

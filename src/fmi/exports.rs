@@ -109,11 +109,13 @@ fn null_argument(instance: &Instance, function: &str) -> Status {
     instance.error(&format!("{function}: an array argument is NULL"))
 }
 
+/// Returns a static string: nothing here can panic, so no catch_unwind is needed.
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
 }
 
+/// Returns a static string: nothing here can panic.
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
