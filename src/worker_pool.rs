@@ -30,10 +30,6 @@ impl WorkerPool {
     pub fn install<R: Send>(&self, op: impl FnOnce() -> R + Send) -> R {
         self.pool.as_ref().expect("the pool lives until drop").install(op)
     }
-
-    pub fn threads(&self) -> usize {
-        self.workers.len()
-    }
 }
 
 impl Drop for WorkerPool {
