@@ -100,15 +100,8 @@ fn surge_ladder() {
     let scene = example_scene("forced_surge");
     for n in [20.0, 40.0, 80.0] {
         let r = forced_surge(&with_dx(&scene, scene.tank.length / n)).unwrap();
-        println!(
-            "| {n} | {:.4} | {:.4} | {:+.2} % | {:.4} | {:.4} | {:+.2} % |",
-            r.force,
-            r.expected_force,
-            100.0 * (r.force / r.expected_force - 1.0),
-            r.sloshing_force,
-            r.expected_sloshing_force,
-            100.0 * (r.sloshing_force / r.expected_sloshing_force - 1.0)
-        );
+        let (total, sloshing) = r.errors();
+        println!("| {n} | {:.4} | {:.4} | {:+.2} % | {:.4} | {:.4} | {:+.2} % |", r.force, r.expected_force, 100.0 * total, r.sloshing_force, r.expected_sloshing_force, 100.0 * sloshing);
     }
     println!();
 }

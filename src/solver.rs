@@ -185,9 +185,7 @@ impl<const D: usize> Solver<D> {
         let pool = WorkerPool::new(scene.numerics.threads).map_err(|e| SolverError::Threads(e.to_string()))?;
         let n = particles.len();
         let nf = particles.n_fluid;
-        let (lower, upper) = bounding_box(&particles.position);
-        let margin = SVector::<f64, D>::repeat(config.kernel.support());
-        let grid = CellGrid::new(lower - margin, upper + margin, config.kernel.support(), config.periodic_x);
+        let grid = cell_grid(&config, &particles.position);
         let scratch = Scratch {
             grid,
             positions: particles.position.clone(),
@@ -248,10 +246,7 @@ impl<const D: usize> Solver<D> {
     /// as in the wall extrapolation).
     pub fn interaction_counts(&self) -> (usize, usize, usize) {
         let p = &self.state.particles;
-        let (lower, upper) = bounding_box(&p.position);
-        let support = self.config.kernel.support();
-        let margin = SVector::<f64, D>::repeat(support);
-        let mut grid = CellGrid::new(lower - margin, upper + margin, support, self.config.periodic_x);
+        let mut grid = cell_grid(&self.config, &p.position);
         grid.build(&p.position, p.n_fluid);
         let count = |range: std::ops::Range<usize>, fluid_only: bool| -> usize {
             range
@@ -350,6 +345,13 @@ impl<const D: usize> Solver<D> {
         std::mem::swap(state, trial);
         Ok(())
     }
+}
+
+/// Cells over the particles' bounding box, one support wider on each side.
+fn cell_grid<const D: usize>(config: &Config<D>, positions: &[SVector<f64, D>]) -> CellGrid<D> {
+    let (lower, upper) = bounding_box(positions);
+    let margin = SVector::<f64, D>::repeat(config.kernel.support());
+    CellGrid::new(lower - margin, upper + margin, config.kernel.support(), config.periodic_x)
 }
 
 fn bounding_box<const D: usize>(positions: &[SVector<f64, D>]) -> (SVector<f64, D>, SVector<f64, D>) {

@@ -106,6 +106,13 @@ pub struct Surge {
     pub expected_sloshing_force: f64,
 }
 
+impl Surge {
+    /// Relative errors of the total and the sloshing amplitude.
+    pub fn errors(&self) -> (f64, f64) {
+        (self.force / self.expected_force - 1.0, self.sloshing_force / self.expected_sloshing_force - 1.0)
+    }
+}
+
 pub fn forced_surge(scene: &Scene) -> Result<Surge, SolverError> {
     let Motion::Harmonic { amplitude, frequency, ramp_time, .. } = scene.motion else { panic!("forced_surge needs a harmonic scene") };
     let omega = 2.0 * std::f64::consts::PI * frequency;

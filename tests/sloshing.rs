@@ -37,15 +37,16 @@ fn probes_read_the_initial_free_surface() {
 fn forced_surge_below_resonance_matches_potential_theory() {
     let scene = example_scene("forced_surge");
     let r = forced_surge(&scene).unwrap();
+    let (total, sloshing) = r.errors();
     eprintln!(
         "forced surge at omega_1/2: force amplitude {:.4} N vs theory {:.4} N ({:+.2} %); sloshing part {:.4} vs {:.4} N ({:+.2} %)",
         r.force,
         r.expected_force,
-        100.0 * (r.force / r.expected_force - 1.0),
+        100.0 * total,
         r.sloshing_force,
         r.expected_sloshing_force,
-        100.0 * (r.sloshing_force / r.expected_sloshing_force - 1.0)
+        100.0 * sloshing
     );
-    assert!((r.force / r.expected_force - 1.0).abs() < 0.05);
-    assert!((r.sloshing_force / r.expected_sloshing_force - 1.0).abs() < 0.05);
+    assert!(total.abs() < 0.05);
+    assert!(sloshing.abs() < 0.05);
 }
