@@ -14,6 +14,7 @@ pub mod momentum;
 pub mod motion;
 pub mod neighbours;
 pub mod newmark;
+pub mod oscillator;
 pub mod particles;
 pub mod renormalisation;
 pub mod scene;
