@@ -15,6 +15,7 @@ pub mod motion;
 pub mod neighbours;
 pub mod newmark;
 pub mod oscillator;
+pub mod coupling;
 pub mod particles;
 pub mod renormalisation;
 pub mod scene;
