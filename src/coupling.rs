@@ -118,6 +118,11 @@ impl Run {
     pub fn displacements(&self) -> Vec<f64> {
         self.samples.iter().map(|s| s.state.x).collect()
     }
+    /// Damped angular frequency and damping ratio of the displacement
+    /// (`analysis::damped_frequency`), for a free decay.
+    pub fn damped_frequency(&self) -> Option<(f64, f64)> {
+        crate::analysis::damped_frequency(&self.times(), &self.displacements())
+    }
 }
 
 /// Runs the structure and the tank from x0, v0 at t = 0 to `end_time` with communication step h.
