@@ -3,35 +3,17 @@
 //! (rust-fmi), the value references looked up by name, and a Co-Simulation instance stepped.
 //!
 //! The FMU is zipped by `slosh::fmi::package::write_fmu`, the code `slosh fmu` runs, around the
-//! cdylib of this very build. `slosh fmu` itself takes the `libslosh.so` beside its executable
-//! (target/<profile>/), which `cargo test` does not put there: it builds the cdylib into
-//! target/<profile>/deps/, beside this test's executable, and only `cargo build` copies it up.
+//! cdylib of this very build (tests/support/packaged_fmu.rs).
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::{FmiImport, FmiStatus};
 use slosh::reference::{sloshing_frequency, sloshing_mass_fraction};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-/// The cdylib of this build: target/<profile>/deps/libslosh.so, built with this test, or else
-/// target/<profile>/libslosh.so from `cargo build`.
-fn fmu_library() -> PathBuf {
-    let test_exe = std::env::current_exe().unwrap();
-    let beside_test = test_exe.with_file_name("libslosh.so");
-    let beside_slosh = Path::new(env!("CARGO_BIN_EXE_slosh")).with_file_name("libslosh.so");
-    [&beside_test, &beside_slosh]
-        .into_iter()
-        .find(|p| p.is_file())
-        .unwrap_or_else(|| panic!("no libslosh.so at {} or {}: run `cargo build --release` first", beside_test.display(), beside_slosh.display()))
-        .clone()
-}
-
-/// Zips SloshingTank.fmu into `folder` as `slosh fmu` does.
-fn package_fmu(folder: &Path) -> PathBuf {
-    let fmu = folder.join("SloshingTank.fmu");
-    slosh::fmi::package::write_fmu(&fmu, &fmu_library()).unwrap();
-    fmu
-}
+#[path = "support/packaged_fmu.rs"]
+mod packaged_fmu;
+use packaged_fmu::package_fmu;
 
 /// The value reference of a variable, looked up by name in the parsed model description.
 fn vr(import: &Fmi2Import, name: &str) -> u32 {

@@ -1,0 +1,95 @@
+//! The structure of `slosh::oscillator` coupled to the packaged SloshingTank.fmu through the fmi
+//! crate, by the master of `slosh::coupling` that examples/oscillator.rs runs. Coarse particles
+//! (dx = 0.3 mm, 12 across the default 3.6 mm fill) and short runs keep it fast.
+
+#[path = "support/fmu_tank.rs"]
+mod fmu_tank;
+#[path = "support/packaged_fmu.rs"]
+mod packaged_fmu;
+
+use fmu_tank::FmuTank;
+use slosh::coupling::{self, Implicit, NoTank, Scheme};
+use slosh::oscillator::{Forcing, Oscillator, Structure};
+use std::path::{Path, PathBuf};
+
+const DX: f64 = 3e-4;
+const STEP: f64 = 1e-3;
+const X0: f64 = 1e-3;
+
+/// The packaged FMU in a folder of this test process; `name` keeps tests running side by side apart.
+fn packaged(name: &str) -> PathBuf {
+    let folder = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("coupling-{name}-{}", std::process::id()));
+    packaged_fmu::package_fmu(&folder)
+}
+
+fn parameters(extra: &[(&str, f64)]) -> Vec<(String, f64)> {
+    [("numerics.dx", DX), ("numerics.threads", 1.0)].iter().chain(extra).map(|(n, v)| (n.to_string(), *v)).collect()
+}
+
+/// With no liquid (fill.height = 0) the tank exerts no force and the coupled free decay is the
+/// bare structure's: its fit gives the analytic damped frequency omega_n sqrt(1 - zeta^2) and
+/// lambda / omega_d = zeta / sqrt(1 - zeta^2), to the 0.1 % of the issue (Newmark's period
+/// error at this step is (omega h)^2 / 12 = 0.03 %).
+#[test]
+fn an_empty_tank_leaves_the_structures_free_decay() {
+    let fmu = packaged("empty");
+    // Without liquid the Mach rule gives c0 = 0: the sound speed is given, that of the default fill.
+    let c0 = 10.0 * (9.81f64 * 3.6e-3).sqrt();
+    let end_time = 0.5;
+    let mut tank = FmuTank::load(&fmu, &parameters(&[("fill.height", 0.0), ("fluid.sound_speed", c0)]), end_time).unwrap();
+    let structure = Structure::seed();
+    let oscillator = Oscillator::new(structure, Forcing::None);
+    let run = coupling::run(&oscillator, &mut tank, X0, 0.0, STEP, end_time, Scheme::Explicit).unwrap();
+    assert!(run.samples.iter().all(|s| s.force == 0.0), "an empty tank pushes with no force");
+    let (omega, ratio) = run.damped_frequency().unwrap();
+    let (omega_n, zeta) = (structure.natural_frequency(), structure.damping_ratio());
+    let root = (1.0 - zeta * zeta).sqrt();
+    println!("omega_d {omega} rad/s (analytic {}), lambda / omega_d {ratio} (analytic {})", omega_n * root, zeta / root);
+    assert!((omega / (omega_n * root) - 1.0).abs() < 1e-3, "omega_d {omega}, analytic {}", omega_n * root);
+    assert!((ratio / (zeta / root) - 1.0).abs() < 1e-3, "lambda / omega_d {ratio}, analytic {}", zeta / root);
+    std::fs::remove_dir_all(fmu.parent().unwrap()).ok();
+}
+
+/// The largest |x_a - x_b| over the common samples of two runs.
+fn largest_difference(a: &coupling::Run, b: &coupling::Run) -> f64 {
+    a.samples.iter().zip(&b.samples).map(|(p, q)| (p.state.x - q.state.x).abs()).fold(0.0, f64::max)
+}
+
+/// At the default tank's liquid-to-structure mass ratio mu = m_liq / M = 4.7e-4, over one
+/// period of the structure. Were the liquid rigid it would lower the frequency by mu / 2 and
+/// shift the free decay by up to x0 omega_n t mu / 2. Explicit coupling feeds the tank the
+/// structure's acceleration at t, implicit that at t + h: their difference vanishes at least at
+/// first order in h, so halving the communication step at least halves it (measured: 2.5 from
+/// h = 1 ms to 0.5 ms, 2.1 from 0.5 ms to 0.25 ms, approaching first order from above).
+#[test]
+fn explicit_and_implicit_coupling_agree_at_a_small_mass_ratio() {
+    let fmu = packaged("schemes");
+    let end_time = 0.1;
+    let structure = Structure::seed();
+    let oscillator = Oscillator::new(structure, Forcing::None);
+    let (length, width, depth, density) = (7.2e-3, 5.0e-3, 3.6e-3, 998.0);
+    let mass_ratio = density * length * width * depth / structure.mass;
+    let coupled = |scheme: Scheme, step: f64| {
+        let mut tank = FmuTank::load(&fmu, &parameters(&[]), end_time).unwrap();
+        coupling::run(&oscillator, &mut tank, X0, 0.0, step, end_time, scheme).unwrap()
+    };
+    let bare = coupling::run(&oscillator, &mut NoTank, X0, 0.0, STEP, end_time, Scheme::Explicit).unwrap();
+    let [explicit, implicit] = [Scheme::Explicit, Scheme::Implicit(Implicit::default())].map(|scheme| coupled(scheme, STEP));
+    let [explicit_half, implicit_half] = [Scheme::Explicit, Scheme::Implicit(Implicit::default())].map(|scheme| coupled(scheme, 0.5 * STEP));
+    let liquid_effect = largest_difference(&implicit, &bare);
+    let rigid_estimate = X0 * structure.natural_frequency() * end_time * mass_ratio / 2.0;
+    // Compare at the coarse step's communication points, every second one of the fine run's.
+    let every_second = |run: &coupling::Run| coupling::Run { samples: run.samples.iter().step_by(2).cloned().collect(), iterations: Vec::new() };
+    let (difference, difference_half) = (largest_difference(&explicit, &implicit), largest_difference(&every_second(&explicit_half), &every_second(&implicit_half)));
+    let ratio = difference / difference_half;
+    println!(
+        "mu = {mass_ratio:e}: liquid effect {liquid_effect:e} m (rigid estimate {rigid_estimate:e} m); |x_explicit - x_implicit| = {difference:e} m at h, {difference_half:e} m at h/2 (ratio {ratio}); implicit iterations {:.2} mean, {} max",
+        implicit.mean_iterations(),
+        implicit.max_iterations()
+    );
+    assert!(liquid_effect > 0.0 && liquid_effect < rigid_estimate, "the liquid moves the structure by {liquid_effect:e} m, rigid estimate {rigid_estimate:e} m");
+    assert!(difference < liquid_effect, "explicit and implicit differ by {difference:e} m, the liquid's effect is {liquid_effect:e} m");
+    assert!(ratio >= 2.0, "halving h divides the scheme difference by only {ratio}");
+    assert!(implicit.max_iterations() < Implicit::default().max_iterations);
+    std::fs::remove_dir_all(fmu.parent().unwrap()).ok();
+}
