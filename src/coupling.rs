@@ -92,7 +92,8 @@ pub enum Scheme {
 pub struct Sample {
     pub t: f64,
     pub state: State,
-    /// Interface force the structure was stepped with [N].
+    /// The tank's force at t [N]: the one the structure was stepped with (explicit), or within
+    /// the coupling tolerance of it (implicit).
     pub force: f64,
     /// The tank's outputs (`Tank::output_names`).
     pub outputs: Vec<f64>,
