@@ -158,7 +158,27 @@ fn print_free_decay(structure: &Structure, runs: &[(&str, &Run)]) {
     }
 }
 
+/// Prints the FMU's own messages, which the fmi crate passes to `log` with the instance name as
+/// target (an fmi2Discard's reason at Trace level).
+struct FmuMessages;
+
+impl log::Log for FmuMessages {
+    fn enabled(&self, metadata: &log::Metadata) -> bool {
+        metadata.target() == fmu_tank::INSTANCE_NAME
+    }
+    fn log(&self, record: &log::Record) {
+        if self.enabled(record.metadata()) {
+            eprintln!("SloshingTank.fmu: {}", record.args());
+        }
+    }
+    fn flush(&self) {}
+}
+
+static FMU_MESSAGES: FmuMessages = FmuMessages;
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
+    log::set_logger(&FMU_MESSAGES).map_err(|e| e.to_string())?;
+    log::set_max_level(log::LevelFilter::Trace);
     let options = Options::parse();
     let oscillator = Oscillator::new(options.structure(), options.forcing());
     let scheme = options.scheme();
@@ -167,6 +187,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let started = std::time::Instant::now();
     let coupled = coupling::run(&oscillator, &mut tank, options.x0, 0.0, options.step, options.end_time, scheme)?;
     println!("coupled run: {} steps of {} s in {:.1} s wall time", coupled.iterations.len(), options.step, started.elapsed().as_secs_f64());
+    if let Some(error) = &coupled.stopped {
+        println!("the coupled run stopped: {error}; the samples up to t = {} s are kept", coupled.samples.last().map_or(0.0, |s| s.t));
+    }
     if let Scheme::Implicit(_) = scheme {
         println!("implicit coupling: {:.2} iterations per step on average, {} at most", coupled.mean_iterations(), coupled.max_iterations());
     }
@@ -175,8 +198,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     plot(&options.out.join("coupled.png"), &coupled)?;
     println!("wrote {} and {}", options.out.join("coupled.csv").display(), options.out.join("coupled.png").display());
     if matches!(oscillator.forcing, Forcing::None) && options.x0 != 0.0 {
-        let bare = coupling::run(&oscillator, &mut NoTank, options.x0, 0.0, options.step, options.end_time, Scheme::Explicit)?;
+        let bare = coupling::run(&oscillator, &mut NoTank, options.x0, 0.0, options.step, options.end_time, Scheme::Explicit)?.completed()?;
         print_free_decay(&oscillator.structure, &[("bare structure, Newmark", &bare), ("with the tank", &coupled)]);
     }
-    Ok(())
+    match coupled.stopped {
+        Some(error) => Err(error.into()),
+        None => Ok(()),
+    }
 }

@@ -10,7 +10,7 @@
 
 use crate::oscillator::{Oscillator, State, StepError};
 
-#[derive(Debug, thiserror::Error)]
+#[derive(Clone, Debug, thiserror::Error)]
 pub enum CouplingError {
     #[error("tank: {0}")]
     Tank(String),
@@ -99,14 +99,24 @@ pub struct Sample {
     pub outputs: Vec<f64>,
 }
 
-/// A coupled run: the samples from t = 0 and the coupling iterations of each step (1 for explicit).
+/// A coupled run: the samples from t = 0 and the coupling iterations of each step (1 for
+/// explicit); a run that failed on the way keeps the samples up to the last good step and the
+/// reason in `stopped`.
 #[derive(Clone, Debug, Default)]
 pub struct Run {
     pub samples: Vec<Sample>,
     pub iterations: Vec<usize>,
+    pub stopped: Option<CouplingError>,
 }
 
 impl Run {
+    /// The run if it reached its end time, else why it stopped.
+    pub fn completed(self) -> Result<Self, CouplingError> {
+        match self.stopped {
+            Some(error) => Err(error),
+            None => Ok(self),
+        }
+    }
     pub fn mean_iterations(&self) -> f64 {
         self.iterations.iter().sum::<usize>() as f64 / self.iterations.len().max(1) as f64
     }
@@ -127,24 +137,36 @@ impl Run {
 }
 
 /// Runs the structure and the tank from x0, v0 at t = 0 to `end_time` with communication step h.
-/// The tank must be initialised at t = 0.
+/// The tank must be initialised at t = 0. Fails only if the tank cannot be read at t = 0; a
+/// failure later stops the run (`Run::stopped`).
 pub fn run(oscillator: &Oscillator, tank: &mut dyn Tank, x0: f64, v0: f64, h: f64, end_time: f64, scheme: Scheme) -> Result<Run, CouplingError> {
     let force = tank.force()?;
     let mut sample = Sample { t: 0.0, state: oscillator.state_at(0.0, x0, v0, force), force, outputs: tank.outputs()? };
     let steps = (end_time / h).round() as usize;
-    let mut run = Run { samples: Vec::with_capacity(steps + 1), iterations: Vec::with_capacity(steps) };
+    let mut run = Run { samples: Vec::with_capacity(steps + 1), iterations: Vec::with_capacity(steps), stopped: None };
     for k in 0..steps {
-        let t = k as f64 * h;
-        let (state, force, iterations) = match scheme {
-            Scheme::Explicit => explicit_step(oscillator, tank, &sample.state, t, h)?,
-            Scheme::Implicit(settings) => implicit_step(oscillator, tank, &sample.state, sample.force, t, h, &settings)?,
-        };
-        let next = Sample { t: (k + 1) as f64 * h, state, force, outputs: tank.outputs()? };
-        run.samples.push(std::mem::replace(&mut sample, next));
-        run.iterations.push(iterations);
+        match communication_step(oscillator, tank, &sample, k as f64 * h, h, scheme) {
+            Ok((next, iterations)) => {
+                run.samples.push(std::mem::replace(&mut sample, next));
+                run.iterations.push(iterations);
+            }
+            Err(error) => {
+                run.stopped = Some(error);
+                break;
+            }
+        }
     }
     run.samples.push(sample);
     Ok(run)
+}
+
+/// The sample at t + h from that at t, and the coupling iterations it took.
+fn communication_step(oscillator: &Oscillator, tank: &mut dyn Tank, sample: &Sample, t: f64, h: f64, scheme: Scheme) -> Result<(Sample, usize), CouplingError> {
+    let (state, force, iterations) = match scheme {
+        Scheme::Explicit => explicit_step(oscillator, tank, &sample.state, t, h)?,
+        Scheme::Implicit(settings) => implicit_step(oscillator, tank, &sample.state, sample.force, t, h, &settings)?,
+    };
+    Ok((Sample { t: t + h, state, force, outputs: tank.outputs()? }, iterations))
 }
 
 fn structure_step(oscillator: &Oscillator, state: &State, t: f64, h: f64, force: f64) -> Result<State, CouplingError> {
@@ -207,6 +229,7 @@ mod tests {
     use super::*;
     use crate::oscillator::{Forcing, Structure};
 
+
     /// A rigid mass m riding on the structure, F = -m a: the coupled system is the structure
     /// with mass M + m, whose frequency is sqrt(K / (M + m)).
     struct RigidMass {
@@ -252,11 +275,11 @@ mod tests {
         let added = 0.5 * structure.mass;
         let monolithic = Oscillator::new(Structure { mass: structure.mass + added, ..structure }, Forcing::None);
         let (x0, h, steps) = (1e-3, 1e-4, 2000);
-        let expected = super::run(&monolithic, &mut NoTank, x0, 0.0, h, steps as f64 * h, Scheme::Explicit).unwrap();
+        let expected = super::run(&monolithic, &mut NoTank, x0, 0.0, h, steps as f64 * h, Scheme::Explicit).and_then(Run::completed).unwrap();
         let a0 = expected.samples[0].state.a;
         let mut tank = RigidMass { mass: added, acceleration: a0, saved: a0 };
         let settings = Implicit { relative_tolerance: 1e-12, absolute_tolerance: 0.0, ..Implicit::default() };
-        let coupled = super::run(&Oscillator::new(structure, Forcing::None), &mut tank, x0, 0.0, h, steps as f64 * h, Scheme::Implicit(settings)).unwrap();
+        let coupled = super::run(&Oscillator::new(structure, Forcing::None), &mut tank, x0, 0.0, h, steps as f64 * h, Scheme::Implicit(settings)).and_then(Run::completed).unwrap();
         let bound = steps as f64 * settings.relative_tolerance * x0;
         for (c, m) in coupled.samples.iter().zip(&expected.samples) {
             assert!((c.state.x - m.state.x).abs() <= bound, "t = {}: x = {:e}, monolithic {:e}", c.t, c.state.x, m.state.x);
@@ -279,7 +302,7 @@ mod tests {
     #[test]
     fn no_tank_is_the_bare_structure() {
         let oscillator = Oscillator::new(Structure::seed(), Forcing::None);
-        let run = run(&oscillator, &mut NoTank, 1e-3, 0.0, 1e-3, 0.01, Scheme::Explicit).unwrap();
+        let run = run(&oscillator, &mut NoTank, 1e-3, 0.0, 1e-3, 0.01, Scheme::Explicit).and_then(Run::completed).unwrap();
         let mut state = oscillator.state_at(0.0, 1e-3, 0.0, 0.0);
         for k in 0..10 {
             state = oscillator.step(&state, k as f64 * 1e-3, 1e-3, 0.0).unwrap();

@@ -116,7 +116,7 @@ pub struct State {
     pub a: f64,
 }
 
-#[derive(Debug, thiserror::Error, PartialEq)]
+#[derive(Clone, Debug, thiserror::Error, PartialEq)]
 pub enum StepError {
     #[error("the Newton iteration on the acceleration did not converge in {0} iterations")]
     NotConverged(usize),

@@ -8,7 +8,7 @@ mod fmu_tank;
 mod packaged_fmu;
 
 use fmu_tank::FmuTank;
-use slosh::coupling::{self, Implicit, NoTank, Scheme};
+use slosh::coupling::{self, Implicit, NoTank, Run, Scheme};
 use slosh::oscillator::{Forcing, Oscillator, Structure};
 use std::path::{Path, PathBuf};
 
@@ -39,7 +39,7 @@ fn an_empty_tank_leaves_the_structures_free_decay() {
     let mut tank = FmuTank::load(&fmu, &parameters(&[("fill.height", 0.0), ("fluid.sound_speed", c0)]), end_time).unwrap();
     let structure = Structure::seed();
     let oscillator = Oscillator::new(structure, Forcing::None);
-    let run = coupling::run(&oscillator, &mut tank, X0, 0.0, STEP, end_time, Scheme::Explicit).unwrap();
+    let run = coupling::run(&oscillator, &mut tank, X0, 0.0, STEP, end_time, Scheme::Explicit).and_then(Run::completed).unwrap();
     assert!(run.samples.iter().all(|s| s.force == 0.0), "an empty tank pushes with no force");
     let (omega, ratio) = run.damped_frequency().unwrap();
     let (omega_n, zeta) = (structure.natural_frequency(), structure.damping_ratio());
@@ -51,7 +51,7 @@ fn an_empty_tank_leaves_the_structures_free_decay() {
 }
 
 /// The largest |x_a - x_b| over the common samples of two runs.
-fn largest_difference(a: &coupling::Run, b: &coupling::Run) -> f64 {
+fn largest_difference(a: &Run, b: &Run) -> f64 {
     a.samples.iter().zip(&b.samples).map(|(p, q)| (p.state.x - q.state.x).abs()).fold(0.0, f64::max)
 }
 
@@ -71,15 +71,15 @@ fn explicit_and_implicit_coupling_agree_at_a_small_mass_ratio() {
     let mass_ratio = density * length * width * depth / structure.mass;
     let coupled = |scheme: Scheme, step: f64| {
         let mut tank = FmuTank::load(&fmu, &parameters(&[]), end_time).unwrap();
-        coupling::run(&oscillator, &mut tank, X0, 0.0, step, end_time, scheme).unwrap()
+        coupling::run(&oscillator, &mut tank, X0, 0.0, step, end_time, scheme).and_then(Run::completed).unwrap()
     };
-    let bare = coupling::run(&oscillator, &mut NoTank, X0, 0.0, STEP, end_time, Scheme::Explicit).unwrap();
+    let bare = coupling::run(&oscillator, &mut NoTank, X0, 0.0, STEP, end_time, Scheme::Explicit).and_then(Run::completed).unwrap();
     let [explicit, implicit] = [Scheme::Explicit, Scheme::Implicit(Implicit::default())].map(|scheme| coupled(scheme, STEP));
     let [explicit_half, implicit_half] = [Scheme::Explicit, Scheme::Implicit(Implicit::default())].map(|scheme| coupled(scheme, 0.5 * STEP));
     let liquid_effect = largest_difference(&implicit, &bare);
     let rigid_estimate = X0 * structure.natural_frequency() * end_time * mass_ratio / 2.0;
     // Compare at the coarse step's communication points, every second one of the fine run's.
-    let every_second = |run: &coupling::Run| coupling::Run { samples: run.samples.iter().step_by(2).cloned().collect(), iterations: Vec::new() };
+    let every_second = |run: &Run| Run { samples: run.samples.iter().step_by(2).cloned().collect(), iterations: Vec::new(), stopped: None };
     let (difference, difference_half) = (largest_difference(&explicit, &implicit), largest_difference(&every_second(&explicit_half), &every_second(&implicit_half)));
     let ratio = difference / difference_half;
     println!(

@@ -10,6 +10,9 @@ use fmi::traits::{FmiImport, FmiStatus};
 use slosh::coupling::{CouplingError, Tank};
 use std::path::Path;
 
+/// The instance name, which the fmi crate gives as the `log` target of the FMU's messages.
+pub const INSTANCE_NAME: &str = "tank";
+
 /// The FMU outputs recorded beside the structure's state.
 pub const RECORDED_OUTPUTS: [&str; 5] = ["force.x", "sloshing_force.x", "kinetic_energy", "probe_left.elevation", "probe_right.elevation"];
 
@@ -28,11 +31,12 @@ fn tank_error(what: impl std::fmt::Display) -> CouplingError {
 }
 
 impl FmuTank {
-    /// Unpacks and instantiates the FMU, sets `parameters` (by name; an Integer variable takes
-    /// the value rounded), and initialises it for a run from t = 0 to `stop_time`.
+    /// Unpacks and instantiates the FMU (its errors and discards logged, not its solver's
+    /// progress), sets `parameters` (by name; an Integer variable takes the value rounded), and
+    /// initialises it for a run from t = 0 to `stop_time`.
     pub fn load(fmu: &Path, parameters: &[(String, f64)], stop_time: f64) -> Result<Self, CouplingError> {
         let import: Fmi2Import = fmi::import::from_path(fmu).map_err(|e| tank_error(format!("{}: {e}", fmu.display())))?;
-        let mut instance = import.instantiate_cs("tank", false, true).map_err(|e| tank_error(format!("fmi2Instantiate: {e}")))?;
+        let mut instance = import.instantiate_cs(INSTANCE_NAME, false, false).map_err(|e| tank_error(format!("fmi2Instantiate: {e}")))?;
         for (name, value) in parameters {
             set_parameter(&import, &mut instance, name, *value)?;
         }
