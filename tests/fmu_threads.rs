@@ -16,6 +16,19 @@ fn process_threads() -> usize {
     status.lines().find_map(|l| l.strip_prefix("Threads:")).unwrap().trim().parse().unwrap()
 }
 
+/// The thread count once it reaches `expected`, or after 2 s: a joined thread has finished, but
+/// the kernel takes it off the process's list a moment later (seen on a loaded CI machine).
+fn threads_settling_at(expected: usize) -> usize {
+    let start = std::time::Instant::now();
+    loop {
+        let n = process_threads();
+        if n == expected || start.elapsed() > std::time::Duration::from_secs(2) {
+            return n;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(1));
+    }
+}
+
 #[test]
 fn freeing_instances_leaves_no_thread_behind() {
     type Fixed = extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, fmi2String);
@@ -38,6 +51,6 @@ fn freeing_instances_leaves_no_thread_behind() {
             assert_eq!(process_threads(), before + 3, "the instance's own three workers");
             fmi2FreeInstance(c);
         }
-        assert_eq!(process_threads(), before);
+        assert_eq!(threads_settling_at(before), before);
     }
 }

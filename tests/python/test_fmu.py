@@ -9,6 +9,7 @@ Needs target/fmu/SloshingTank.fmu and target/release/slosh:
     .venv/bin/pytest tests/python
 """
 
+import time
 import csv
 import shutil
 import subprocess
@@ -97,6 +98,15 @@ class Slave:
 def threads():
     with open("/proc/self/status") as status:
         return next(int(line.split()[1]) for line in status if line.startswith("Threads:"))
+
+
+def threads_settling_at(expected, timeout=2.0):
+    """The thread count once it reaches `expected`, or after `timeout` s: a joined thread has
+    finished, but the kernel takes it off the process's list a moment later."""
+    deadline = time.monotonic() + timeout
+    while (n := threads()) != expected and time.monotonic() < deadline:
+        time.sleep(0.001)
+    return n
 
 
 def test_the_fmu_passes_fmpys_validation(fmu_path):
@@ -222,4 +232,4 @@ def test_loading_and_unloading_twenty_times_leaves_no_thread(fmu_path):
     before = threads()
     for _ in range(20):
         simulate(fmu_path, table)
-    assert threads() == before
+    assert threads_settling_at(before) == before
