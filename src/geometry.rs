@@ -75,8 +75,7 @@ pub fn initial_elevation(scene: &Scene, x: f64) -> f64 {
 /// Builds the particles of a scene: fluid at rest with hydrostatic density, walls around it.
 pub fn build<const D: usize>(scene: &Scene, eos: &Tait) -> Particles<D> {
     let step = spacing::<D>(scene);
-    // Layers fill the support 2h; a sliver under 5 % of a layer, where W < 1e-6 W(0), is left.
-    let layers = (2.0 * scene.smoothing_length() / step.min() - 0.05).ceil() as usize;
+    let layers = scene.wall_layers(step.min());
     let z = vertical_axis::<D>();
     let extents = SVector::<f64, D>::from_fn(|a, _| match (D, a) {
         (_, 0) => scene.tank.length,

@@ -264,15 +264,16 @@ impl Scene {
         })
     }
 
-    /// Wall layers that fill the kernel support 2h.
-    pub fn wall_layers(&self) -> usize {
-        (2.0 * self.numerics.h_over_dx).ceil() as usize
+    /// Wall layers of spacing `step` that fill the kernel support 2h; a sliver under 5 % of a
+    /// layer, where W < 1e-6 W(0), is left.
+    pub fn wall_layers(&self, step: f64) -> usize {
+        (2.0 * self.smoothing_length() / step - 0.05).ceil() as usize
     }
 
     /// Particle count the scene will create, fluid and wall together.
     pub fn estimated_particles(&self) -> f64 {
         let dx = self.numerics.dx;
-        let layers = self.wall_layers() as f64;
+        let layers = self.wall_layers(self.numerics.dx) as f64;
         let wall = if self.tank.periodic_x { 0.0 } else { 2.0 * layers };
         let along = |extent: f64, walls: f64| (extent / dx).round() + walls;
         let (nx, nz) = (along(self.tank.length, wall), along(self.tank.height, 2.0 * layers));
