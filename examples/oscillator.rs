@@ -6,20 +6,32 @@
 //!         [--mass M] [--stiffness K] [--damping-ratio ZETA] [--c2 C2]
 //!         [--forcing none|force|base --amplitude A --frequency HZ]
 //!         [--step H] [--scheme explicit|implicit] [--end-time T] [--x0 X0] [--out DIR]
+//!         [--sweep F_START:F_END:COUNT]
 //!
 //! Without options: the seed's structure (M = 0.275 kg, K = 1100 N/m, 0.3 % damping) carrying
 //! the default tank, free decay from x0 = 1 mm for 1 s. Writes DIR/coupled.csv and
-//! DIR/coupled.png (top: displacement, bottom: the interface force, against time; the figure
-//! has no text so that no font is needed) and, for a free decay, prints the frequency and
-//! damping ratio of the coupled and of the bare structure.
+//! DIR/coupled.png (top: displacement with and without the liquid, bottom: the interface force,
+//! against time) and, for a free decay, prints the frequency and damping ratio of the coupled
+//! and of the bare structure.
+//!
+//! With --sweep (and a harmonic --forcing): a stepped sine at COUNT frequencies from F_START to
+//! F_END Hz, each a fresh FMU and a run of --end-time from the bare structure's steady state
+//! (or, with --from-rest, from rest), the amplitude fitted over the second half; writes DIR/sweep.csv and DIR/sweep.png (amplitude
+//! against frequency, with the tank and bare).
 
+#[path = "support/figure.rs"]
+mod figure;
 #[path = "../tests/support/fmu_tank.rs"]
 mod fmu_tank;
+#[path = "support/options.rs"]
+mod options;
 
 use clap::{Parser, ValueEnum};
+use figure::{Curve, Panel};
 use fmu_tank::FmuTank;
-use plotters::prelude::*;
-use slosh::coupling::{self, Implicit, NoTank, Run, Scheme};
+use plotters::style::{BLUE, RED, RGBColor};
+use slosh::coupling::{self, CouplingError, Implicit, NoTank, Run, Scheme, Tank};
+use slosh::frequency_response::{self, ResponsePoint, Sweep};
 use slosh::oscillator::{Forcing, Oscillator, Structure};
 use std::f64::consts::PI;
 use std::io::Write;
@@ -46,7 +58,7 @@ struct Options {
     #[arg(long, default_value = "target/fmu/SloshingTank.fmu")]
     fmu: PathBuf,
     /// FMU parameter NAME=VALUE, repeatable (e.g. numerics.dx=3e-4)
-    #[arg(long = "param", value_parser = parse_parameter)]
+    #[arg(long = "param", value_parser = options::parse_parameter)]
     parameters: Vec<(String, f64)>,
     /// M [kg] (default: the seed's)
     #[arg(long)]
@@ -85,12 +97,26 @@ struct Options {
     x0: f64,
     #[arg(long, default_value = "out/oscillator")]
     out: PathBuf,
+    /// stepped-sine sweep F_START:F_END:COUNT [Hz], with a harmonic --forcing
+    #[arg(long, value_parser = parse_sweep)]
+    sweep: Option<(f64, f64, usize)>,
+    /// sweep: start each frequency from rest instead of on the bare structure's steady response
+    #[arg(long)]
+    from_rest: bool,
 }
 
-fn parse_parameter(text: &str) -> Result<(String, f64), String> {
-    let (name, value) = text.split_once('=').ok_or_else(|| format!("{text}: expected NAME=VALUE"))?;
-    let value = value.trim().parse::<f64>().map_err(|e| format!("{text}: {e}"))?;
-    Ok((name.trim().to_string(), value))
+fn parse_sweep(text: &str) -> Result<(f64, f64, usize), String> {
+    let parts: Vec<&str> = text.split(':').collect();
+    let [start, end, count] = parts.as_slice() else {
+        return Err(format!("{text}: expected F_START:F_END:COUNT"));
+    };
+    let number = |s: &str| s.trim().parse::<f64>().map_err(|e| format!("{text}: {e}"));
+    let count = count.trim().parse::<usize>().map_err(|e| format!("{text}: {e}"))?;
+    let (start, end) = (number(start)?, number(end)?);
+    if !(start > 0.0 && end >= start && count >= 1) {
+        return Err(format!("{text}: expected 0 < F_START <= F_END and COUNT >= 1"));
+    }
+    Ok((start, end, count))
 }
 
 impl Options {
@@ -100,7 +126,11 @@ impl Options {
     }
 
     fn forcing(&self) -> Forcing {
-        let (amplitude, angular_frequency) = (self.amplitude, 2.0 * PI * self.frequency);
+        self.forcing_at(self.frequency)
+    }
+
+    fn forcing_at(&self, frequency: f64) -> Forcing {
+        let (amplitude, angular_frequency) = (self.amplitude, 2.0 * PI * frequency);
         match self.forcing {
             ForcingKind::None => Forcing::None,
             ForcingKind::Force => Forcing::HarmonicForce { amplitude, angular_frequency },
@@ -126,19 +156,75 @@ fn write_csv(path: &Path, run: &Run, output_names: &[String]) -> std::io::Result
     file.flush()
 }
 
-/// Displacement (top) and interface force (bottom) against time, without text.
-fn plot(path: &Path, run: &Run) -> Result<(), Box<dyn std::error::Error>> {
-    let root = BitMapBackend::new(path, (1000, 700)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let panels = root.split_evenly((2, 1));
-    let end = run.samples.last().map_or(1.0, |s| s.t);
-    for (panel, (values, colour)) in panels.iter().zip([(run.displacements(), BLUE), (run.samples.iter().map(|s| s.force).collect(), RED)]) {
-        let extent = values.iter().fold(f64::MIN_POSITIVE, |m: f64, v| m.max(v.abs()));
-        let mut chart = ChartBuilder::on(panel).margin(10).build_cartesian_2d(0.0..end, -1.05 * extent..1.05 * extent)?;
-        chart.configure_mesh().x_labels(0).y_labels(0).draw()?;
-        chart.draw_series(LineSeries::new(run.times().into_iter().zip(values), &colour))?;
+const GREY: RGBColor = RGBColor(150, 150, 150);
+
+fn curve<'a>(run: &Run, value: impl Fn(&coupling::Sample) -> f64, colour: RGBColor, label: &'a str) -> Curve<'a> {
+    Curve { points: run.samples.iter().map(|s| (s.t, value(s))).collect(), colour, label, lines: true, markers: false }
+}
+
+/// Displacement with (and, when given, without) the liquid, top, and the interface force,
+/// bottom, against time.
+fn plot_run(path: &Path, title: &str, coupled: &Run, bare: Option<&Run>) -> Result<(), Box<dyn std::error::Error>> {
+    let mut displacement: Vec<Curve> = bare.map(|run| curve(run, |s| 1e3 * s.state.x, GREY, "bare structure")).into_iter().collect();
+    displacement.push(curve(coupled, |s| 1e3 * s.state.x, BLUE, "with the tank"));
+    let force = vec![curve(coupled, |s| 1e3 * s.force, RED, "")];
+    figure::draw(path, title, &[Panel { x_label: "t [s]", y_label: "x [mm]", curves: displacement }, Panel { x_label: "t [s]", y_label: "F_sph [mN]", curves: force }])
+}
+
+/// Amplitude against frequency: the coupled runs' points and the bare structure's analytic curve.
+fn plot_sweep(path: &Path, title: &str, points: &[ResponsePoint], bare: &[(f64, f64)]) -> Result<(), Box<dyn std::error::Error>> {
+    let hz = |omega: f64| omega / (2.0 * PI);
+    let coupled = points.iter().filter_map(|p| Some((hz(p.angular_frequency), 1e3 * p.amplitude?))).collect();
+    let bare = bare.iter().map(|&(f, x)| (f, 1e3 * x)).collect();
+    let curves = vec![
+        Curve { points: bare, colour: GREY, label: "bare structure (analytic)", lines: true, markers: false },
+        Curve { points: coupled, colour: BLUE, label: "with the tank (SPH)", lines: true, markers: true },
+    ];
+    figure::draw(path, title, &[Panel { x_label: "forcing frequency [Hz]", y_label: "amplitude of x [mm]", curves }])
+}
+
+fn write_sweep_csv(path: &Path, points: &[ResponsePoint]) -> std::io::Result<()> {
+    let mut file = std::io::BufWriter::new(std::fs::File::create(path)?);
+    writeln!(file, "frequency_hz,amplitude_m,bare_amplitude_m,stopped")?;
+    for p in points {
+        let amplitude = p.amplitude.map_or(String::new(), |a| format!("{a:e}"));
+        let stopped = p.stopped.as_ref().map_or(String::new(), |e| format!("\"{e}\""));
+        writeln!(file, "{},{amplitude},{:e},{stopped}", p.angular_frequency / (2.0 * PI), p.bare_amplitude)?;
     }
-    root.present()?;
+    file.flush()
+}
+
+/// The stepped-sine sweep of --sweep: one fresh FMU per frequency.
+fn run_sweep(options: &Options, (start, end, count): (f64, f64, usize)) -> Result<(), Box<dyn std::error::Error>> {
+    if matches!(options.forcing, ForcingKind::None) {
+        return Err("--sweep needs --forcing force or base and an --amplitude".into());
+    }
+    let frequency = |k: usize, n: usize| {
+        if n > 1 { start + (end - start) * k as f64 / (n - 1) as f64 } else { start }
+    };
+    let oscillators: Vec<Oscillator> = (0..count).map(|k| Oscillator::new(options.structure(), options.forcing_at(frequency(k, count)))).collect();
+    let mut new_tank = || -> Result<Box<dyn Tank>, CouplingError> { Ok(Box::new(FmuTank::load(&options.fmu, &options.parameters, options.end_time)?)) };
+    let settings = Sweep { step: options.step, end_time: options.end_time, settle_fraction: 0.5, scheme: options.scheme(), start_on_steady_state: !options.from_rest };
+    let started = std::time::Instant::now();
+    let points = frequency_response::sweep(&oscillators, &mut new_tank, &settings)?;
+    println!("sweep: {count} frequencies, {} s each, in {:.1} s wall time", options.end_time, started.elapsed().as_secs_f64());
+    println!("| f [Hz] | amplitude with the tank [mm] | bare, analytic [mm] |");
+    println!("| --- | --- | --- |");
+    for p in &points {
+        let amplitude = p.amplitude.map_or_else(|| format!("stopped: {}", p.stopped.as_ref().map_or(String::new(), |e| e.to_string())), |a| format!("{:.5}", 1e3 * a));
+        println!("| {:.4} | {amplitude} | {:.5} |", p.angular_frequency / (2.0 * PI), 1e3 * p.bare_amplitude);
+    }
+    let dense = 400;
+    let bare: Vec<(f64, f64)> = (0..dense)
+        .filter_map(|k| {
+            let f = frequency(k, dense);
+            Oscillator::new(options.structure(), options.forcing_at(f)).steady_response().map(|(_, amplitude, _)| (f, amplitude))
+        })
+        .collect();
+    std::fs::create_dir_all(&options.out)?;
+    write_sweep_csv(&options.out.join("sweep.csv"), &points)?;
+    plot_sweep(&options.out.join("sweep.png"), "Frequency response of the structure carrying SloshingTank.fmu", &points, &bare)?;
+    println!("wrote {} and {}", options.out.join("sweep.csv").display(), options.out.join("sweep.png").display());
     Ok(())
 }
 
@@ -179,11 +265,17 @@ static FMU_MESSAGES: FmuMessages = FmuMessages;
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     log::set_logger(&FMU_MESSAGES).map_err(|e| e.to_string())?;
     log::set_max_level(log::LevelFilter::Trace);
+    figure::register_system_font()?;
     let options = Options::parse();
+    if let Some(sweep) = options.sweep {
+        return run_sweep(&options, sweep);
+    }
     let oscillator = Oscillator::new(options.structure(), options.forcing());
     let scheme = options.scheme();
     let mut tank = FmuTank::load(&options.fmu, &options.parameters, options.end_time)?;
     let output_names = coupling::Tank::output_names(&tank);
+    let liquid_mass = tank.liquid_mass()?;
+    println!("liquid mass {liquid_mass:e} kg, m_liq / M = {:e}", liquid_mass / oscillator.structure.mass);
     let started = std::time::Instant::now();
     let coupled = coupling::run(&oscillator, &mut tank, options.x0, 0.0, options.step, options.end_time, scheme)?;
     println!("coupled run: {} steps of {} s in {:.1} s wall time", coupled.iterations.len(), options.step, started.elapsed().as_secs_f64());
@@ -193,12 +285,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     if let Scheme::Implicit(_) = scheme {
         println!("implicit coupling: {:.2} iterations per step on average, {} at most", coupled.mean_iterations(), coupled.max_iterations());
     }
+    let bare = coupling::run(&oscillator, &mut NoTank, options.x0, 0.0, options.step, options.end_time, Scheme::Explicit)?.completed()?;
     std::fs::create_dir_all(&options.out)?;
     write_csv(&options.out.join("coupled.csv"), &coupled, &output_names)?;
-    plot(&options.out.join("coupled.png"), &coupled)?;
+    let s = &oscillator.structure;
+    let title = format!("M = {} kg, K = {} N/m, zeta = {:.2} %, {:?} coupling, h = {} ms", s.mass, s.stiffness, 100.0 * s.damping_ratio(), options.scheme, 1e3 * options.step);
+    plot_run(&options.out.join("coupled.png"), &title, &coupled, Some(&bare))?;
     println!("wrote {} and {}", options.out.join("coupled.csv").display(), options.out.join("coupled.png").display());
     if matches!(oscillator.forcing, Forcing::None) && options.x0 != 0.0 {
-        let bare = coupling::run(&oscillator, &mut NoTank, options.x0, 0.0, options.step, options.end_time, Scheme::Explicit)?.completed()?;
         print_free_decay(&oscillator.structure, &[("bare structure, Newmark", &bare), ("with the tank", &coupled)]);
     }
     match coupled.stopped {

@@ -16,6 +16,7 @@ pub mod neighbours;
 pub mod newmark;
 pub mod oscillator;
 pub mod coupling;
+pub mod frequency_response;
 pub mod particles;
 pub mod renormalisation;
 pub mod scene;

@@ -148,6 +148,33 @@ impl Oscillator {
         State { x, v, a: self.structure.equilibrium_acceleration(x, v, force) }
     }
 
+    /// Angular frequency and amplitude F0 of a harmonic forcing, in the structure's coordinate
+    /// (base motion Y gives F0 = M Y Omega^2); `None` for other forcings.
+    pub fn harmonic_force(&self) -> Option<(f64, f64)> {
+        match self.forcing {
+            Forcing::HarmonicForce { amplitude, angular_frequency } => Some((angular_frequency, amplitude)),
+            Forcing::HarmonicBase { amplitude, angular_frequency } => Some((angular_frequency, self.structure.mass * amplitude * angular_frequency * angular_frequency)),
+            _ => None,
+        }
+    }
+
+    /// Omega, amplitude X and phase lag phi of the steady response of the linear structure (C2
+    /// ignored) to its harmonic forcing F0 sin(Omega t) (Clough & Penzien eq. 3-11):
+    /// x = X sin(Omega t - phi), X = F0 / sqrt((K - M Omega^2)^2 + (C1 Omega)^2),
+    /// tan phi = C1 Omega / (K - M Omega^2).
+    pub fn steady_response(&self) -> Option<(f64, f64, f64)> {
+        let (omega, force) = self.harmonic_force()?;
+        let s = &self.structure;
+        let (elastic, viscous) = (s.stiffness - s.mass * omega * omega, s.linear_damping * omega);
+        Some((omega, force / elastic.hypot(viscous), viscous.atan2(elastic)))
+    }
+
+    /// (x, v) at t on the steady response (`steady_response`).
+    pub fn steady_state(&self, t: f64) -> Option<(f64, f64)> {
+        let (omega, amplitude, phase) = self.steady_response()?;
+        Some((amplitude * (omega * t - phase).sin(), amplitude * omega * (omega * t - phase).cos()))
+    }
+
     /// Absolute acceleration of the mass, the one the tank sees: x'' plus the base's y''.
     pub fn absolute_acceleration(&self, state: &State, t: f64) -> f64 {
         state.a + self.forcing.base_acceleration(t)
@@ -260,6 +287,8 @@ mod tests {
         let oscillator = Oscillator::new(structure, Forcing::HarmonicForce { amplitude: f0, angular_frequency: w });
         let (h, end) = (1e-4, 1.0);
         let initial = oscillator.state_at(0.0, exact(0.0), amplitude * w * (-phase).cos(), 0.0);
+        let (x_steady, v_steady) = oscillator.steady_state(0.0).unwrap();
+        assert!((x_steady - initial.x).abs() < 1e-15 * amplitude && (v_steady - initial.v).abs() < 1e-15 * amplitude * w);
         let states = march(&oscillator, initial, h, (end / h).round() as usize);
         // Same phase-lag bound as the free decay, at the forcing frequency.
         let bound = amplitude * w * end * (w * h).powi(2) / 12.0;

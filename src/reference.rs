@@ -19,6 +19,20 @@ pub fn sloshing_mass_fraction(n: usize, length: f64, depth: f64) -> f64 {
     8.0 * (k * depth).tanh() / (k.powi(3) * length * length * depth)
 }
 
+/// Undamped angular frequencies (lower, upper) of a structure (mass M, stiffness K) carrying a
+/// tank whose liquid is the first-mode equivalent mechanical model (analytic.md; Graham &
+/// Rodriguez 1952): m_0 = m_liq - m_1 moves with the tank, m_1 rides on a spring
+/// k_1 = m_1 omega_1^2. With y the sloshing mass's displacement relative to the tank,
+/// (M + m_liq) x'' + m_1 y'' + K x = 0 and m_1 (x'' + y'') + k_1 y = 0, so omega^2 solves
+/// m_1 (M + m_0) omega^4 - (K m_1 + k_1 (M + m_liq)) omega^2 + K k_1 = 0.
+pub fn tuned_damper_frequencies(mass: f64, stiffness: f64, liquid_mass: f64, sloshing_mass: f64, sloshing_frequency: f64) -> (f64, f64) {
+    let k1 = sloshing_mass * sloshing_frequency * sloshing_frequency;
+    let a = sloshing_mass * (mass + liquid_mass - sloshing_mass);
+    let b = stiffness * sloshing_mass + k1 * (mass + liquid_mass);
+    let root = (b * b - 4.0 * a * stiffness * k1).sqrt();
+    (((b - root) / (2.0 * a)).sqrt(), ((b + root) / (2.0 * a)).sqrt())
+}
+
 /// Amplitude of the horizontal force under surge x = X sin(Omega t) from linear potential
 /// theory, undamped: X Omega^2 [m_liq + sum_{n odd} m_n Omega^2 / (omega_n^2 - Omega^2)].
 /// Returns (total, sloshing part).
@@ -72,6 +86,17 @@ mod tests {
         let f = |l: f64, s: f64| sloshing_frequency(1, l, 0.5 * l, 9.81, s) / (2.0 * PI);
         assert!((f(11.29e-3, 0.0728 / 998.0) - 10.0).abs() < 0.01);
         assert!((f(7.16e-3, 0.0) - 10.0).abs() < 0.01);
+    }
+
+    /// Tuned as K = (M + m_liq) omega_1^2 the quartic factors: omega^2 = omega_1^2 / (1 -+ sqrt(mu)),
+    /// mu = m_1 / (M + m_liq), the split f_1 (1 +- sqrt(mu) / 2) of analytic.md to first order.
+    #[test]
+    fn a_tuned_damper_splits_the_resonance_by_the_root_of_the_mass_ratio() {
+        let (mass, liquid, sloshing, omega_1) = (1.0, 0.06, 0.04, 60.0);
+        let mu: f64 = sloshing / (mass + liquid);
+        let (lower, upper) = tuned_damper_frequencies(mass, (mass + liquid) * omega_1 * omega_1, liquid, sloshing, omega_1);
+        assert!((lower / (omega_1 / (1.0 + mu.sqrt()).sqrt()) - 1.0).abs() < 1e-12);
+        assert!((upper / (omega_1 / (1.0 - mu.sqrt()).sqrt()) - 1.0).abs() < 1e-12);
     }
 
     #[test]

@@ -10,6 +10,7 @@ mod packaged_fmu;
 use fmu_tank::FmuTank;
 use slosh::coupling::{self, Implicit, NoTank, Run, Scheme};
 use slosh::oscillator::{Forcing, Oscillator, Structure};
+use slosh::{analysis, reference};
 use std::path::{Path, PathBuf};
 
 const DX: f64 = 3e-4;
@@ -67,8 +68,7 @@ fn explicit_and_implicit_coupling_agree_at_a_small_mass_ratio() {
     let end_time = 0.1;
     let structure = Structure::seed();
     let oscillator = Oscillator::new(structure, Forcing::None);
-    let (length, width, depth, density) = (7.2e-3, 5.0e-3, 3.6e-3, 998.0);
-    let mass_ratio = density * length * width * depth / structure.mass;
+    let mass_ratio = FmuTank::load(&fmu, &parameters(&[]), end_time).and_then(|mut tank| tank.liquid_mass()).unwrap() / structure.mass;
     let coupled = |scheme: Scheme, step: f64| {
         let mut tank = FmuTank::load(&fmu, &parameters(&[]), end_time).unwrap();
         coupling::run(&oscillator, &mut tank, X0, 0.0, step, end_time, scheme).and_then(Run::completed).unwrap()
@@ -91,5 +91,75 @@ fn explicit_and_implicit_coupling_agree_at_a_small_mass_ratio() {
     assert!(difference < liquid_effect, "explicit and implicit differ by {difference:e} m, the liquid's effect is {liquid_effect:e} m");
     assert!(ratio >= 2.0, "halving h divides the scheme difference by only {ratio}");
     assert!(implicit.max_iterations() < Implicit::default().max_iterations);
+    std::fs::remove_dir_all(fmu.parent().unwrap()).ok();
+}
+
+/// Issue 4, validation 3: a structure tuned to the tank's first sloshing mode, with the mode's
+/// mass 5 % of the structure and liquid, rings in two modes whose frequencies are those of the
+/// 2-DOF equivalent mechanical model (linear sloshing theory's m_1 and omega_1 of the same tank,
+/// `reference::tuned_damper_frequencies`) within 2 %. Both are read off the coupled free decay
+/// by the matrix pencil method.
+#[test]
+fn a_tuned_tank_splits_the_resonance_as_the_two_dof_model() {
+    let fmu = packaged("tuned");
+    let (length, width, depth, g) = (7.2e-3, 5.0e-3, 3.6e-3, 9.81);
+    let end_time = 1.5;
+    let tank_parameters = [("tank.length", length), ("tank.width", width), ("tank.height", 2.0 * depth), ("fill.height", depth)];
+    let mut tank = FmuTank::load(&fmu, &parameters(&tank_parameters), end_time).unwrap();
+    let liquid_mass = tank.liquid_mass().unwrap();
+    let sloshing_mass = liquid_mass * reference::sloshing_mass_fraction(1, length, depth);
+    let omega_1 = reference::sloshing_frequency(1, length, depth, g, 0.0);
+    let mu = 0.05;
+    let mass = sloshing_mass / mu - liquid_mass;
+    let stiffness = (mass + liquid_mass) * omega_1 * omega_1;
+    let (lower, upper) = reference::tuned_damper_frequencies(mass, stiffness, liquid_mass, sloshing_mass, omega_1);
+    let oscillator = Oscillator::new(Structure::from_damping_ratio(mass, stiffness, 0.0, 0.0), Forcing::None);
+    let x0 = 5e-5;
+    let run = coupling::run(&oscillator, &mut tank, x0, 0.0, STEP, end_time, Scheme::Explicit).and_then(Run::completed).unwrap();
+    let decimation = 2;
+    let x: Vec<f64> = run.displacements().into_iter().step_by(decimation).collect();
+    let modes = analysis::damped_modes(&x, decimation as f64 * STEP, 2).unwrap();
+    println!("M = {mass:e} kg, K = {stiffness} N/m, m_1 = {sloshing_mass:e} kg; 2-DOF model {lower} and {upper} rad/s; coupled SPH {modes:?} (omega, lambda / omega)");
+    for ((omega, _), expected) in modes.iter().zip([lower, upper]) {
+        assert!((omega / expected - 1.0).abs() < 0.02, "coupled mode at {omega} rad/s, 2-DOF model {expected} rad/s");
+    }
+    std::fs::remove_dir_all(fmu.parent().unwrap()).ok();
+}
+
+/// Issue 4, validation 4: with as much liquid as structure and a communication step far above
+/// the SPH step, explicit coupling goes unstable (the added-mass effect) and implicit coupling
+/// does not. A free decay from x0 with the liquid at rest cannot raise |x| above x0: the
+/// structure's energy K x0^2 / 2 is all the system has. The explicit run breaks that bound
+/// (or the FMU refuses a step); the implicit run keeps it.
+#[test]
+fn at_a_mass_ratio_of_one_explicit_coupling_diverges_and_implicit_does_not() {
+    let fmu = packaged("added-mass");
+    let (x0, step, end_time) = (1e-5, 2e-3, 0.3);
+    let tank_parameters = [("tank.length", 7.2e-3), ("tank.width", 5.0e-3), ("tank.height", 7.2e-3), ("fill.height", 3.6e-3)];
+    let mass = FmuTank::load(&fmu, &parameters(&tank_parameters), end_time).and_then(|mut tank| tank.liquid_mass()).unwrap();
+    let stiffness = mass * (2.0 * std::f64::consts::PI * 10.0f64).powi(2);
+    let oscillator = Oscillator::new(Structure::from_damping_ratio(mass, stiffness, 0.0, 0.0), Forcing::None);
+    let coupled = |scheme: Scheme| {
+        let mut tank = FmuTank::load(&fmu, &parameters(&tank_parameters), end_time).unwrap();
+        coupling::run(&oscillator, &mut tank, x0, 0.0, step, end_time, scheme).unwrap()
+    };
+    let dt = fmu_tank::RECORDED_OUTPUTS.iter().position(|name| *name == "solver.dt").unwrap();
+    let largest_sph_step = |run: &Run| run.samples.iter().fold(0.0, |m: f64, s| m.max(s.outputs[dt]));
+    let largest = |run: &Run| run.displacements().iter().fold(0.0, |m: f64, x| m.max(x.abs()));
+    let (explicit, implicit) = (coupled(Scheme::Explicit), coupled(Scheme::Implicit(Implicit::default())));
+    let sph_step = largest_sph_step(&implicit);
+    println!(
+        "communication step {step} s = {:.0} SPH steps; explicit: max |x| / x0 = {}, stopped: {:?}; implicit: max |x| / x0 = {}, {:.2} iterations per step, {} at most",
+        step / sph_step,
+        largest(&explicit) / x0,
+        explicit.stopped,
+        largest(&implicit) / x0,
+        implicit.mean_iterations(),
+        implicit.max_iterations()
+    );
+    assert!(step > 10.0 * sph_step);
+    assert!(explicit.stopped.is_some() || largest(&explicit) > 2.0 * x0, "explicit coupling stayed bounded: max |x| = {:e} m", largest(&explicit));
+    let implicit = implicit.completed().unwrap();
+    assert!(largest(&implicit) <= x0, "implicit coupling raised |x| to {:e} m, above x0 = {x0:e} m", largest(&implicit));
     std::fs::remove_dir_all(fmu.parent().unwrap()).ok();
 }

@@ -14,12 +14,12 @@ use std::path::Path;
 pub const INSTANCE_NAME: &str = "tank";
 
 /// The FMU outputs recorded beside the structure's state.
-pub const RECORDED_OUTPUTS: [&str; 5] = ["force.x", "sloshing_force.x", "kinetic_energy", "probe_left.elevation", "probe_right.elevation"];
+pub const RECORDED_OUTPUTS: [&str; 6] = ["force.x", "sloshing_force.x", "kinetic_energy", "probe_left.elevation", "probe_right.elevation", "solver.dt"];
 
 pub struct FmuTank {
     instance: InstanceCS,
     /// Declared after the instance so that it drops after it: it owns the unpacked FMU.
-    _import: Fmi2Import,
+    import: Fmi2Import,
     acceleration: u32,
     force: u32,
     outputs: Vec<u32>,
@@ -44,14 +44,14 @@ impl FmuTank {
         Common::enter_initialization_mode(&mut instance).map_err(|e| tank_error(format!("fmi2EnterInitializationMode: {e}")))?;
         Common::exit_initialization_mode(&mut instance).map_err(|e| tank_error(format!("fmi2ExitInitializationMode: {e}")))?;
         let vr = |name: &str| value_reference(&import, name);
-        Ok(Self {
-            acceleration: vr("tank.acceleration.x")?,
-            force: vr("force.x")?,
-            outputs: RECORDED_OUTPUTS.iter().map(|name| vr(name)).collect::<Result<_, _>>()?,
-            saved: None,
-            instance,
-            _import: import,
-        })
+        Ok(Self { acceleration: vr("tank.acceleration.x")?, force: vr("force.x")?, outputs: RECORDED_OUTPUTS.iter().map(|name| vr(name)).collect::<Result<_, _>>()?, saved: None, instance, import })
+    }
+
+    /// rho0 L W h of the tank's parameters: the liquid mass, which the lattice fill gives exactly.
+    pub fn liquid_mass(&mut self) -> Result<f64, CouplingError> {
+        let names = ["fluid.density", "tank.length", "tank.width", "fill.height"];
+        let vrs = names.iter().map(|name| value_reference(&self.import, name)).collect::<Result<Vec<_>, _>>()?;
+        vrs.into_iter().try_fold(1.0, |product, vr| Ok(product * self.get_real(vr)?))
     }
 
     fn get_real(&mut self, vr: u32) -> Result<f64, CouplingError> {
@@ -71,7 +71,9 @@ fn set_parameter(import: &Fmi2Import, instance: &mut InstanceCS, name: &str, val
     let set = match variable.elem {
         ScalarVariableElement::Real(_) => instance.set_real(&vr, &[value]),
         ScalarVariableElement::Integer(_) => instance.set_integer(&vr, &[value.round() as i32]),
-        _ => return Err(tank_error(format!("--param {name}: only Real and Integer variables take a number"))),
+        _ => {
+            return Err(tank_error(format!("--param {name}: only Real and Integer variables take a number")));
+        }
     };
     set.map(|_| ()).map_err(|e| tank_error(format!("setting {name} = {value}: {e}")))
 }
