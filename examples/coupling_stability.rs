@@ -9,7 +9,8 @@
 //! Each case is a free decay from x0 of a structure of mass M = m_liq / ratio and stiffness
 //! K = M (2 pi 10 Hz)^2, undamped, with the liquid at rest: nothing can raise |x| above x0,
 //! so a run is "bounded" when max |x| <= x0 (to 1e-3, the coupling's own energy error), "grew"
-//! when it stays below 2 x0, and "diverged" above or when the FMU refused a step. Writes
+//! when it stays below 2 x0, and "diverged" above, when the FMU refused a step, or when the
+//! structure's acceleration passed 1000 omega^2 x0. Writes
 //! DIR/stability.csv and DIR/stability.png and prints the map as a Markdown table.
 
 #[path = "support/figure.rs"]
@@ -23,7 +24,7 @@ use clap::Parser;
 use figure::{Curve, Panel};
 use fmu_tank::FmuTank;
 use plotters::style::RGBColor;
-use slosh::coupling::{self, Implicit, Run, Scheme};
+use slosh::coupling::{self, CouplingError, Implicit, Run, Scheme, Tank};
 use slosh::oscillator::{Forcing, Oscillator, Structure};
 use std::io::Write;
 use std::path::PathBuf;
@@ -98,10 +99,48 @@ struct Case {
     iterations: f64,
 }
 
+/// The tank of one case, which refuses accelerations beyond `limit`: left to run, a diverged
+/// explicit coupling feeds the FMU accelerations that shrink its time step without end.
+struct Guarded {
+    tank: FmuTank,
+    limit: f64,
+}
+
+impl Tank for Guarded {
+    fn output_names(&self) -> Vec<String> {
+        self.tank.output_names()
+    }
+    fn set_acceleration(&mut self, acceleration: f64) -> Result<(), CouplingError> {
+        if acceleration.abs() > self.limit {
+            return Err(CouplingError::Tank(format!("diverged: tank acceleration {acceleration:e} m/s^2, beyond {:e}", self.limit)));
+        }
+        self.tank.set_acceleration(acceleration)
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), CouplingError> {
+        self.tank.do_step(t, h)
+    }
+    fn force(&mut self) -> Result<f64, CouplingError> {
+        self.tank.force()
+    }
+    fn outputs(&mut self) -> Result<Vec<f64>, CouplingError> {
+        self.tank.outputs()
+    }
+    fn save_state(&mut self) -> Result<(), CouplingError> {
+        self.tank.save_state()
+    }
+    fn restore_state(&mut self) -> Result<(), CouplingError> {
+        self.tank.restore_state()
+    }
+}
+
+/// Accelerations above this many times the structure's initial omega^2 x0 end a case as diverged.
+const DIVERGED_ACCELERATION: f64 = 1e3;
+
 fn run_case(options: &Options, liquid_mass: f64, ratio: f64, step: f64, (scheme_name, scheme): (&'static str, Scheme)) -> Result<Case, Box<dyn std::error::Error>> {
     let mass = liquid_mass / ratio;
-    let oscillator = Oscillator::new(Structure::from_damping_ratio(mass, mass * (2.0 * std::f64::consts::PI * 10.0f64).powi(2), 0.0, 0.0), Forcing::None);
-    let mut tank = FmuTank::load(&options.fmu, &options.parameters, options.end_time)?;
+    let omega = 2.0 * std::f64::consts::PI * 10.0;
+    let oscillator = Oscillator::new(Structure::from_damping_ratio(mass, mass * omega * omega, 0.0, 0.0), Forcing::None);
+    let mut tank = Guarded { tank: FmuTank::load(&options.fmu, &options.parameters, options.end_time)?, limit: DIVERGED_ACCELERATION * omega * omega * options.x0 };
     let run = coupling::run(&oscillator, &mut tank, options.x0, 0.0, step, options.end_time, scheme)?;
     let (outcome, largest) = Outcome::of(&run, options.x0);
     let dt = fmu_tank::RECORDED_OUTPUTS.iter().position(|name| *name == "solver.dt").expect("solver.dt is recorded");

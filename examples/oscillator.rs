@@ -16,8 +16,9 @@
 //!
 //! With --sweep (and a harmonic --forcing): a stepped sine at COUNT frequencies from F_START to
 //! F_END Hz, each a fresh FMU and a run of --end-time from the bare structure's steady state
-//! (or, with --from-rest, from rest), the amplitude fitted over the second half; writes DIR/sweep.csv and DIR/sweep.png (amplitude
-//! against frequency, with the tank and bare).
+//! (or, with --from-rest, from rest), the amplitude fitted over the second half; writes
+//! DIR/sweep.csv and DIR/sweep.png (amplitude against frequency, with the tank, bare, and with
+//! the liquid frozen).
 
 #[path = "support/figure.rs"]
 mod figure;
@@ -29,10 +30,11 @@ mod options;
 use clap::{Parser, ValueEnum};
 use figure::{Curve, Panel};
 use fmu_tank::FmuTank;
-use plotters::style::{BLUE, RED, RGBColor};
+use plotters::style::{BLACK, BLUE, RED, RGBColor};
 use slosh::coupling::{self, CouplingError, Implicit, NoTank, Run, Scheme, Tank};
 use slosh::frequency_response::{self, ResponsePoint, Sweep};
 use slosh::oscillator::{Forcing, Oscillator, Structure};
+use slosh::{analysis, reference};
 use std::f64::consts::PI;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -103,6 +105,10 @@ struct Options {
     /// sweep: start each frequency from rest instead of on the bare structure's steady response
     #[arg(long)]
     from_rest: bool,
+    /// free decay: also fit two damped modes (matrix pencil) and print the 2-DOF equivalent
+    /// mechanical model's frequencies (linear sloshing theory, g = 9.81 m/s^2) beside them
+    #[arg(long)]
+    two_modes: bool,
 }
 
 fn parse_sweep(text: &str) -> Result<(f64, f64, usize), String> {
@@ -171,13 +177,15 @@ fn plot_run(path: &Path, title: &str, coupled: &Run, bare: Option<&Run>) -> Resu
     figure::draw(path, title, &[Panel { x_label: "t [s]", y_label: "x [mm]", curves: displacement }, Panel { x_label: "t [s]", y_label: "F_sph [mN]", curves: force }])
 }
 
-/// Amplitude against frequency: the coupled runs' points and the bare structure's analytic curve.
-fn plot_sweep(path: &Path, title: &str, points: &[ResponsePoint], bare: &[(f64, f64)]) -> Result<(), Box<dyn std::error::Error>> {
+/// Amplitude against frequency: the coupled runs' points beside the analytic curves of the bare
+/// structure and of the structure with the liquid frozen (its mass added to M).
+fn plot_sweep(path: &Path, title: &str, points: &[ResponsePoint], bare: &[(f64, f64)], frozen: &[(f64, f64)]) -> Result<(), Box<dyn std::error::Error>> {
     let hz = |omega: f64| omega / (2.0 * PI);
     let coupled = points.iter().filter_map(|p| Some((hz(p.angular_frequency), 1e3 * p.amplitude?))).collect();
-    let bare = bare.iter().map(|&(f, x)| (f, 1e3 * x)).collect();
+    let millimetres = |curve: &[(f64, f64)]| curve.iter().map(|&(f, x)| (f, 1e3 * x)).collect();
     let curves = vec![
-        Curve { points: bare, colour: GREY, label: "bare structure (analytic)", lines: true, markers: false },
+        Curve { points: millimetres(bare), colour: GREY, label: "bare structure (analytic)", lines: true, markers: false },
+        Curve { points: millimetres(frozen), colour: BLACK, label: "liquid frozen, M + m_liq (analytic)", lines: true, markers: false },
         Curve { points: coupled, colour: BLUE, label: "with the tank (SPH)", lines: true, markers: true },
     ];
     figure::draw(path, title, &[Panel { x_label: "forcing frequency [Hz]", y_label: "amplitude of x [mm]", curves }])
@@ -214,23 +222,27 @@ fn run_sweep(options: &Options, (start, end, count): (f64, f64, usize)) -> Resul
         let amplitude = p.amplitude.map_or_else(|| format!("stopped: {}", p.stopped.as_ref().map_or(String::new(), |e| e.to_string())), |a| format!("{:.5}", 1e3 * a));
         println!("| {:.4} | {amplitude} | {:.5} |", p.angular_frequency / (2.0 * PI), 1e3 * p.bare_amplitude);
     }
+    let liquid_mass = FmuTank::load(&options.fmu, &options.parameters, options.end_time)?.liquid_mass()?;
+    let frozen = Structure { mass: options.structure().mass + liquid_mass, ..options.structure() };
     let dense = 400;
-    let bare: Vec<(f64, f64)> = (0..dense)
-        .filter_map(|k| {
-            let f = frequency(k, dense);
-            Oscillator::new(options.structure(), options.forcing_at(f)).steady_response().map(|(_, amplitude, _)| (f, amplitude))
-        })
-        .collect();
+    let analytic = |structure: Structure| -> Vec<(f64, f64)> {
+        (0..dense)
+            .filter_map(|k| {
+                let f = frequency(k, dense);
+                Oscillator::new(structure, options.forcing_at(f)).steady_response().map(|(_, amplitude, _)| (f, amplitude))
+            })
+            .collect()
+    };
     std::fs::create_dir_all(&options.out)?;
     write_sweep_csv(&options.out.join("sweep.csv"), &points)?;
-    plot_sweep(&options.out.join("sweep.png"), "Frequency response of the structure carrying SloshingTank.fmu", &points, &bare)?;
+    plot_sweep(&options.out.join("sweep.png"), "Frequency response of the structure carrying SloshingTank.fmu", &points, &analytic(options.structure()), &analytic(frozen))?;
     println!("wrote {} and {}", options.out.join("sweep.csv").display(), options.out.join("sweep.png").display());
     Ok(())
 }
 
 /// Frequency and damping ratio of each free decay beside the bare structure's analytic values:
 /// omega_d = omega_n sqrt(1 - zeta^2), and the fitted ratio lambda / omega_d = zeta / sqrt(1 - zeta^2).
-fn print_free_decay(structure: &Structure, runs: &[(&str, &Run)]) {
+fn print_free_decay(structure: &Structure, runs: &[(&str, &Run)], two_modes: Option<(&Run, TankModel)>) {
     let (omega_n, zeta) = (structure.natural_frequency(), structure.damping_ratio());
     let root = (1.0 - zeta * zeta).sqrt();
     println!("| run | f_d [Hz] | lambda / omega_d [%] |");
@@ -241,6 +253,31 @@ fn print_free_decay(structure: &Structure, runs: &[(&str, &Run)]) {
             Some((omega, ratio)) => println!("| {name} | {:.5} | {:.5} |", omega / (2.0 * PI), 100.0 * ratio),
             None => println!("| {name} | no oscillation | |"),
         }
+    }
+    if let Some((run, tank)) = two_modes {
+        let step = run.samples.get(1).map_or(0.0, |s| s.t);
+        let modes = analysis::damped_modes(&run.displacements(), step, 2).unwrap_or_default();
+        for (k, (omega, ratio)) in modes.iter().enumerate() {
+            println!("| with the tank, mode {} (matrix pencil) | {:.5} | {:.5} |", k + 1, omega / (2.0 * PI), 100.0 * ratio);
+        }
+        let sloshing_mass = tank.liquid_mass * reference::sloshing_mass_fraction(1, tank.length, tank.depth);
+        let omega_1 = reference::sloshing_frequency(1, tank.length, tank.depth, 9.81, 0.0);
+        let (lower, upper) = reference::tuned_damper_frequencies(structure.mass, structure.stiffness, tank.liquid_mass, sloshing_mass, omega_1);
+        println!("| 2-DOF equivalent model (f_1 = {:.4} Hz, m_1 = {sloshing_mass:.4e} kg), modes 1 and 2 | {:.5}, {:.5} | |", omega_1 / (2.0 * PI), lower / (2.0 * PI), upper / (2.0 * PI));
+    }
+}
+
+/// What linear sloshing theory needs of the tank.
+#[derive(Clone, Copy)]
+struct TankModel {
+    liquid_mass: f64,
+    length: f64,
+    depth: f64,
+}
+
+impl TankModel {
+    fn of(tank: &mut FmuTank) -> Result<Self, CouplingError> {
+        Ok(Self { liquid_mass: tank.liquid_mass()?, length: tank.real("tank.length")?, depth: tank.real("fill.height")? })
     }
 }
 
@@ -274,8 +311,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let scheme = options.scheme();
     let mut tank = FmuTank::load(&options.fmu, &options.parameters, options.end_time)?;
     let output_names = coupling::Tank::output_names(&tank);
-    let liquid_mass = tank.liquid_mass()?;
-    println!("liquid mass {liquid_mass:e} kg, m_liq / M = {:e}", liquid_mass / oscillator.structure.mass);
+    let model = TankModel::of(&mut tank)?;
+    println!("liquid mass {:e} kg, m_liq / M = {:e}", model.liquid_mass, model.liquid_mass / oscillator.structure.mass);
     let started = std::time::Instant::now();
     let coupled = coupling::run(&oscillator, &mut tank, options.x0, 0.0, options.step, options.end_time, scheme)?;
     println!("coupled run: {} steps of {} s in {:.1} s wall time", coupled.iterations.len(), options.step, started.elapsed().as_secs_f64());
@@ -289,11 +326,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     std::fs::create_dir_all(&options.out)?;
     write_csv(&options.out.join("coupled.csv"), &coupled, &output_names)?;
     let s = &oscillator.structure;
-    let title = format!("M = {} kg, K = {} N/m, zeta = {:.2} %, {:?} coupling, h = {} ms", s.mass, s.stiffness, 100.0 * s.damping_ratio(), options.scheme, 1e3 * options.step);
+    let title = format!("M = {:.4e} kg, K = {:.4e} N/m, zeta = {:.2} %, {:?} coupling, h = {} ms", s.mass, s.stiffness, 100.0 * s.damping_ratio(), options.scheme, 1e3 * options.step);
     plot_run(&options.out.join("coupled.png"), &title, &coupled, Some(&bare))?;
     println!("wrote {} and {}", options.out.join("coupled.csv").display(), options.out.join("coupled.png").display());
     if matches!(oscillator.forcing, Forcing::None) && options.x0 != 0.0 {
-        print_free_decay(&oscillator.structure, &[("bare structure, Newmark", &bare), ("with the tank", &coupled)]);
+        let two_modes = options.two_modes.then_some((&coupled, model));
+        print_free_decay(&oscillator.structure, &[("bare structure, Newmark", &bare), ("with the tank", &coupled)], two_modes);
     }
     match coupled.stopped {
         Some(error) => Err(error.into()),

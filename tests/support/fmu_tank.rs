@@ -47,11 +47,15 @@ impl FmuTank {
         Ok(Self { acceleration: vr("tank.acceleration.x")?, force: vr("force.x")?, outputs: RECORDED_OUTPUTS.iter().map(|name| vr(name)).collect::<Result<_, _>>()?, saved: None, instance, import })
     }
 
+    /// The present value of a Real variable, by name.
+    pub fn real(&mut self, name: &str) -> Result<f64, CouplingError> {
+        let vr = value_reference(&self.import, name)?;
+        self.get_real(vr)
+    }
+
     /// rho0 L W h of the tank's parameters: the liquid mass, which the lattice fill gives exactly.
     pub fn liquid_mass(&mut self) -> Result<f64, CouplingError> {
-        let names = ["fluid.density", "tank.length", "tank.width", "fill.height"];
-        let vrs = names.iter().map(|name| value_reference(&self.import, name)).collect::<Result<Vec<_>, _>>()?;
-        vrs.into_iter().try_fold(1.0, |product, vr| Ok(product * self.get_real(vr)?))
+        ["fluid.density", "tank.length", "tank.width", "fill.height"].iter().try_fold(1.0, |product, name| Ok(product * self.real(name)?))
     }
 
     fn get_real(&mut self, vr: u32) -> Result<f64, CouplingError> {
