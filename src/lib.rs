@@ -25,6 +25,7 @@ pub mod timestep;
 pub mod viscosity;
 pub mod worker_pool;
 pub mod diagnostics;
+pub mod dimensionless;
 pub mod output;
 pub mod run;
 pub mod simulation;

@@ -102,6 +102,9 @@ pub struct Numerics {
     pub threads: usize,
     /// A step whose |rho/rho0 - 1| exceeds this is refused as unstable.
     pub max_density_deviation: f64,
+    /// A stability limit asking for a step below this fraction of the CFL step at rest,
+    /// cfl h / c0, is refused as unstable (a run would otherwise crawl on without end).
+    pub min_dt_fraction: f64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -208,6 +211,7 @@ impl Default for Numerics {
             alpha: 0.01,
             threads: 0,
             max_density_deviation: 0.2,
+            min_dt_fraction: 1e-3,
         }
     }
 }
@@ -323,6 +327,7 @@ impl Scene {
         in_range("numerics.delta", n.delta, 0.0, 1.0)?;
         in_range("numerics.alpha", n.alpha, 0.0, 10.0)?;
         in_range("numerics.max_density_deviation", n.max_density_deviation, 1e-4, 0.9)?;
+        in_range("numerics.min_dt_fraction", n.min_dt_fraction, 0.0, 0.5)?;
         let layers = self.fill.height / n.dx;
         if self.fill.height > 0.0 && layers < 3.5 {
             return Err(invalid("numerics.dx", n.dx, format!("leaves {layers:.1} particles across the fill depth {} m; at least 4 are needed", self.fill.height)));

@@ -57,6 +57,8 @@ pub struct Config<const D: usize> {
     pub gravity_ramp_time: f64,
     pub fixed_dt: Option<f64>,
     pub max_density_deviation: f64,
+    /// The smallest step a stability limit may ask for [s].
+    pub min_dt: f64,
     pub tank_extent: SVector<f64, D>,
     pub periodic_x: Option<f64>,
     pub reference_point: Vector3<f64>,
@@ -91,6 +93,7 @@ impl<const D: usize> Config<D> {
             gravity_ramp_time: scene.fluid.gravity_ramp_time,
             fixed_dt: n.fixed_dt,
             max_density_deviation: n.max_density_deviation,
+            min_dt: n.min_dt_fraction * n.cfl * h / scene.sound_speed(),
             tank_extent,
             periodic_x: scene.tank.periodic_x.then_some(scene.tank.length),
             reference_point: Vector3::from(scene.tank.reference_point),
@@ -342,6 +345,7 @@ impl<const D: usize> Solver<D> {
         // In the instance's pool: outside it rayon would start its global pool, whose threads
         // outlive the solver.
         trial.limits = pool.install(|| limits(config, trial));
+        check_limits(config, &trial.limits).map_err(|reason| SolverError::Unstable { time: state.time, reason })?;
         std::mem::swap(state, trial);
         Ok(())
     }
@@ -437,6 +441,16 @@ fn check_drift<const D: usize>(config: &Config<D>, state: &State<D>) -> Result<(
         return Err(format!("density of fluid particle {i} is {} kg/m^3, beyond the bound |rho/rho0 - 1| <= {bound}", p.density[i]));
     }
     Ok(())
+}
+
+/// Refuses a step after which a stability limit asks for less than `min_dt`: its accelerations
+/// are beyond what the liquid can follow, and the run would crawl on without end.
+fn check_limits<const D: usize>(config: &Config<D>, limits: &Limits) -> Result<(), String> {
+    let (dt, limit) = limits.smallest();
+    match config.fixed_dt {
+        None if dt < config.min_dt => Err(format!("after it the {limit} limit asks for a step of {dt:e} s, below numerics.min_dt_fraction of the CFL step at rest ({:e} s)", config.min_dt)),
+        _ => Ok(()),
+    }
 }
 
 fn check_finite<const D: usize>(state: &State<D>) -> Result<(), String> {
