@@ -21,6 +21,7 @@ pub mod particles;
 pub mod renormalisation;
 pub mod scene;
 pub mod solver;
+pub mod stability;
 pub mod timestep;
 pub mod viscosity;
 pub mod worker_pool;
