@@ -126,3 +126,23 @@ fn viscosity_and_sound_speed_extremes_end_bounded_or_refused() {
     bounded_or_refused("Mach 0.02", &with(&|s| s.fluid.mach_factor = 50.0));
     bounded_or_refused("Mach 0.3", &with(&|s| s.fluid.mach_factor = 1.0 / 0.3));
 }
+
+/// Communication steps far below the SPH step (each a single shortened step) and of 0.1 s
+/// (hundreds of SPH steps each) on a free decay, where no work is done: the energy never rises
+/// above its start beyond what the tank at rest makes up.
+#[test]
+fn communication_step_extremes_end_bounded() {
+    let free_decay = |interval: f64, end_time: f64| {
+        let mut scene = tank();
+        scene.motion = Motion::FreeDecay { amplitude: 0.05 * scene.fill.height };
+        scene.output.interval = interval;
+        scene.output.end_time = end_time;
+        scene
+    };
+    let tiny = free_decay(1e-7, 2e-3);
+    let Outcome::Bounded(b) = bounded_or_refused("communication step 1e-7 s", &tiny) else { panic!("refused") };
+    assert!(b.steps >= 20_000, "every communication step of 1e-7 s is at least one SPH step: {} steps", b.steps);
+    let long = free_decay(0.1, 0.5);
+    let Outcome::Bounded(b) = bounded_or_refused("communication step 0.1 s", &long) else { panic!("refused") };
+    assert!(b.steps >= 5 * 500, "{} steps", b.steps);
+}
