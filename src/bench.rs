@@ -2,14 +2,14 @@
 //! and a 3D sloshing tank, median of repeated runs.
 
 use crate::run::prescribed;
-use crate::scene::Scene;
+use crate::scene::{DensityDiffusion, Scene};
 use crate::validation::example_scene;
 use crate::solver::Solver;
 use std::time::Instant;
 
 /// A benchmark case: a scene and its name.
 pub struct Case {
-    pub name: &'static str,
+    pub name: String,
     pub scene: Scene,
 }
 
@@ -32,14 +32,55 @@ pub fn sloshing_tank_3d() -> Scene {
     s
 }
 
-pub fn cases() -> Vec<Case> {
-    vec![Case { name: "2D dam break", scene: dam_break_2d() }, Case { name: "3D sloshing tank", scene: sloshing_tank_3d() }]
+/// What `cases` builds.
+#[derive(Clone, Debug, Default)]
+pub struct Selection {
+    /// Leave out the 3D tank.
+    pub only_2d: bool,
+    /// Overrides h/dx in every case (DualSPHysics' dam break uses h = 1.414 dp).
+    pub h_over_dx: Option<f64>,
+    /// Adds the 2D case once with each term switched off, so that the difference in time is
+    /// that term's cost.
+    pub terms: bool,
+}
+
+pub fn cases(selection: &Selection) -> Vec<Case> {
+    let mut cases = vec![Case { name: "2D dam break".into(), scene: dam_break_2d() }];
+    if selection.terms {
+        cases.extend(without_each_term(&dam_break_2d()));
+    }
+    if !selection.only_2d {
+        cases.push(Case { name: "3D sloshing tank".into(), scene: sloshing_tank_3d() });
+    }
+    if let Some(ratio) = selection.h_over_dx {
+        for case in &mut cases {
+            case.scene.numerics.h_over_dx = ratio;
+            case.name = format!("{}, h = {ratio} dx", case.name);
+        }
+    }
+    cases
+}
+
+/// The scene once without each term that can be switched off (the Adami walls cannot).
+fn without_each_term(full: &Scene) -> Vec<Case> {
+    let variant = |name: &str, change: fn(&mut Scene)| {
+        let mut scene = full.clone();
+        change(&mut scene);
+        Case { name: format!("2D dam break without {name}"), scene }
+    };
+    vec![
+        variant("pressure", |s| s.physics.pressure = false),
+        variant("artificial viscosity", |s| s.physics.artificial_viscosity = false),
+        variant("laminar viscosity", |s| s.physics.laminar_viscosity = false),
+        variant("the density-gradient correction", |s| s.numerics.density_diffusion = DensityDiffusion::Plain),
+        variant("density diffusion", |s| s.numerics.delta = 0.0),
+    ]
 }
 
 /// One row of the benchmark table.
 #[derive(Clone, Debug)]
 pub struct Measurement {
-    pub case: &'static str,
+    pub case: String,
     pub threads: usize,
     pub fluid: usize,
     pub walls: usize,
@@ -73,10 +114,12 @@ fn run_steps<const D: usize>(scene: &Scene, steps: u64, repeats: usize) -> (usiz
     let mut times = Vec::new();
     for _ in 0..repeats {
         let start = Instant::now();
-        let t0 = solver.time();
+        let (t0, steps0) = (solver.time(), solver.state().steps);
         let (dt, _) = solver.stable_dt();
         solver.advance_to(t0 + dt * steps as f64, &kinematics).expect("benchmark steps stay stable");
-        times.push(start.elapsed().as_secs_f64() / steps as f64);
+        // The time step shrinks as the column collapses, so landing on the end takes a step or
+        // two more than asked: divide by the steps taken.
+        times.push(start.elapsed().as_secs_f64() / (solver.state().steps - steps0) as f64);
     }
     (fluid, walls, times, 2 * fluid_all + fluid_fluid + wall_fluid, bytes)
 }
@@ -90,5 +133,5 @@ pub fn measure(case: &Case, threads: usize, steps: u64, repeats: usize) -> Measu
         _ => run_steps::<3>(&scene, steps, repeats),
     };
     times.sort_by(f64::total_cmp);
-    Measurement { case: case.name, threads, fluid, walls, steps, seconds_per_step: times[times.len() / 2], interactions_per_step: interactions, bytes_per_particle: bytes }
+    Measurement { case: case.name.clone(), threads, fluid, walls, steps, seconds_per_step: times[times.len() / 2], interactions_per_step: interactions, bytes_per_particle: bytes }
 }

@@ -40,6 +40,15 @@ enum Command {
         /// Timed runs per row; the table gives their median.
         #[arg(long, default_value_t = 5)]
         repeats: usize,
+        /// Leave out the 3D tank.
+        #[arg(long)]
+        only_2d: bool,
+        /// Override h/dx in every case (DualSPHysics' dam break: 1.414).
+        #[arg(long)]
+        h_over_dx: Option<f64>,
+        /// Also time the 2D case without each term in turn (the cost of each term).
+        #[arg(long)]
+        terms: bool,
     },
     /// Package SloshingTank.fmu (FMI 2.0 Co-Simulation) from the libslosh.so built beside this
     /// executable (`cargo build --release` builds both).
@@ -53,8 +62,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run { scene, out, threads, end_time } => run_command(&scene, out, threads, end_time),
-        Command::Bench { threads, steps, repeats } => {
-            bench_command(&threads, steps, repeats);
+        Command::Bench { threads, steps, repeats, only_2d, h_over_dx, terms } => {
+            bench_command(&threads, steps, repeats, &slosh::bench::Selection { only_2d, h_over_dx, terms });
             Ok(())
         }
         Command::Fmu { out } => fmu_command(&out),
@@ -118,10 +127,10 @@ fn fmu_command(out: &std::path::Path) -> Result<(), String> {
     Ok(())
 }
 
-fn bench_command(threads: &[usize], steps: u64, repeats: usize) {
+fn bench_command(threads: &[usize], steps: u64, repeats: usize, selection: &slosh::bench::Selection) {
     println!("| case | threads | fluid | walls | ms/step | M particle-steps/s | M interactions/s | bytes/particle |");
     println!("| --- | --- | --- | --- | --- | --- | --- | --- |");
-    for case in slosh::bench::cases() {
+    for case in slosh::bench::cases(selection) {
         for &t in threads {
             let m = slosh::bench::measure(&case, t, steps, repeats);
             println!(
