@@ -153,6 +153,33 @@ impl<const D: usize> Default for Rates<D> {
     }
 }
 
+/// What the pair terms read of a neighbour j, packed so that a pair loads one record instead
+/// of six bounds-checked arrays.
+#[derive(Clone, Copy, Debug)]
+struct Neighbour<const D: usize> {
+    velocity: SVector<f64, D>,
+    /// The renormalised density gradient (zero for walls and without renormalisation).
+    density_gradient: SVector<f64, D>,
+    mass: f64,
+    density: f64,
+    /// V = m/rho and P/rho^2, computed once per evaluation instead of per pair.
+    volume: f64,
+    p_over_rho2: f64,
+}
+
+impl<const D: usize> Neighbour<D> {
+    fn of(p: &Particles<D>, velocities: &[SVector<f64, D>], j: usize) -> Self {
+        let rho = p.density[j];
+        Self { velocity: velocities[j], density_gradient: SVector::zeros(), mass: p.mass[j], density: rho, volume: p.volume(j), p_over_rho2: p.pressure[j] / (rho * rho) }
+    }
+}
+
+impl<const D: usize> Default for Neighbour<D> {
+    fn default() -> Self {
+        Self { velocity: SVector::zeros(), density_gradient: SVector::zeros(), mass: 0.0, density: 0.0, volume: 0.0, p_over_rho2: 0.0 }
+    }
+}
+
 /// Buffers reused from step to step, so the step loop allocates nothing.
 #[derive(Clone, Debug)]
 struct Scratch<const D: usize> {
@@ -163,9 +190,7 @@ struct Scratch<const D: usize> {
     continuity_rate: Vec<f64>,
     renormalised: Vec<Renormalised<D>>,
     walls: Vec<WallState<D>>,
-    /// Per particle V = m/rho and P/rho^2, computed once per evaluation instead of per pair.
-    volume: Vec<f64>,
-    p_over_rho2: Vec<f64>,
+    neighbours: Vec<Neighbour<D>>,
     rates: Vec<Rates<D>>,
 }
 
@@ -194,8 +219,7 @@ impl<const D: usize> Solver<D> {
             continuity_rate: vec![0.0; nf],
             renormalised: vec![Renormalised::default(); nf],
             walls: Vec::with_capacity(n - nf),
-            volume: vec![0.0; n],
-            p_over_rho2: vec![0.0; n],
+            neighbours: vec![Neighbour::default(); n],
             rates: vec![Rates::default(); nf],
         };
         let state = State {
@@ -281,8 +305,7 @@ impl<const D: usize> Solver<D> {
             + bytes(&s.continuity_rate)
             + bytes(&s.renormalised)
             + bytes(&s.walls)
-            + bytes(&s.volume)
-            + bytes(&s.p_over_rho2)
+            + bytes(&s.neighbours)
             + bytes(&s.rates)
     }
 
@@ -374,16 +397,18 @@ fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &mut
     wrap_periodic(config, &mut scratch.positions[..nf]);
     scratch.grid.build(&scratch.positions, nf);
 
-    let (kernel, grid, mid, u_p) = (&config.kernel, &scratch.grid, &scratch.positions, &scratch.predicted_velocity);
-    let mass = &p.mass;
+    let (kernel, grid, mid, u_p) = (config.kernel, &scratch.grid, scratch.positions.as_slice(), scratch.predicted_velocity.as_slice());
+    let mass = p.mass.as_slice();
     scratch.continuity_rate.par_iter_mut().enumerate().for_each(|(i, rate)| {
         let mut sum = 0.0;
-        grid.for_each_neighbour(mid, &mid[i], |j, x_ij, r| {
+        let (sum_ref, u_i) = (&mut sum, u_p[i]);
+        // move: the closure holds copies of what it reads (see fluid_rates).
+        grid.for_each_neighbour(mid, &mid[i], move |j, x_ij, r| {
             if j == i {
                 return;
             }
             let u_j = if j < nf { u_p[j] } else { SVector::zeros() };
-            sum += continuity::velocity_divergence(mass[j], &(u_p[i] - u_j), &kernel.gradient(&x_ij, r));
+            *sum_ref += continuity::velocity_divergence(mass[j], &(u_i - u_j), &kernel.gradient(&x_ij, r));
         });
         *rate = sum;
     });
@@ -471,10 +496,8 @@ fn evaluate<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &
     scratch.grid.build(&p.position, nf);
     extrapolate_walls(config, &frame, p, scratch);
     let p: &Particles<D> = p;
-    scratch.volume.par_iter_mut().zip(scratch.p_over_rho2.par_iter_mut()).enumerate().for_each(|(j, (v, q))| {
-        *v = p.volume(j);
-        *q = p.pressure[j] / (p.density[j] * p.density[j]);
-    });
+    let velocities = &scratch.velocities;
+    scratch.neighbours.par_iter_mut().enumerate().for_each(|(j, n)| *n = Neighbour::of(p, velocities, j));
     if config.density_diffusion == DensityDiffusion::Renormalised {
         renormalise(config, p, scratch);
     }
@@ -502,8 +525,8 @@ fn extrapolate_walls<const D: usize>(config: &Config<D>, frame: &TankFrame<D>, p
     (nf..pr.len())
         .into_par_iter()
         .map(|w| {
-            let mut sums = WallSums::default();
             let x_w = &pr.position[w];
+            let mut sums = WallSums::default();
             grid.for_each_fluid_neighbour(&pr.position, x_w, |f, x_wf, r| {
                 sums.add(kernel.value(r), pr.pressure[f], pr.density[f], &x_wf, &velocities[f]);
             });
@@ -519,63 +542,75 @@ fn extrapolate_walls<const D: usize>(config: &Config<D>, frame: &TankFrame<D>, p
 
 /// L_i and the renormalised density gradient of each liquid particle, over liquid neighbours.
 fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &mut Scratch<D>) {
-    let (kernel, grid, volume) = (&config.kernel, &scratch.grid, &scratch.volume);
+    let (kernel, grid, neighbours) = (config.kernel, &scratch.grid, scratch.neighbours.as_slice());
     scratch.renormalised.par_iter_mut().enumerate().for_each(|(i, out)| {
+        let rho_i = neighbours[i].density;
         let mut sums = renormalisation::Sums::default();
-        grid.for_each_fluid_neighbour(&p.position, &p.position[i], |j, x_ij, r| {
+        let sums_ref = &mut sums;
+        // move: the closure holds copies of what it reads (see fluid_rates).
+        grid.for_each_fluid_neighbour(&p.position, &p.position[i], move |j, x_ij, r| {
             if j != i {
-                sums.add(&x_ij, kernel.gradient_factor(r), volume[j], p.density[i], p.density[j]);
+                let n = &neighbours[j];
+                sums_ref.add(&x_ij, kernel.gradient_factor(r), n.volume, rho_i, n.density);
             }
         });
         *out = renormalisation::finish(&sums);
     });
+    scratch.neighbours.par_iter_mut().zip(scratch.renormalised.par_iter()).for_each(|(n, r)| n.density_gradient = r.density_gradient);
 }
 
 /// Eq. 16 and the delta-SPH rate of liquid particle i, and what its wall neighbours take.
 fn fluid_rates<const D: usize>(config: &Config<D>, frame: &TankFrame<D>, p: &Particles<D>, scratch: &Scratch<D>, i: usize) -> Rates<D> {
     let nf = p.n_fluid;
-    let (kernel, velocities, renormalised) = (&config.kernel, &scratch.velocities, &scratch.renormalised);
-    let (volume, p_over_rho2) = (&scratch.volume, &scratch.p_over_rho2);
-    let (h, c0) = (config.h, config.eos.c0);
-    let (x_i, u_i, rho_i) = (&p.position[i], &velocities[i], p.density[i]);
+    let (kernel, neighbours) = (config.kernel, scratch.neighbours.as_slice());
+    let (h, c0, nu, alpha) = (config.h, config.eos.c0, config.nu, config.alpha);
+    let eta2 = viscosity::REGULARISER * h * h;
+    let (pressure, artificial, laminar, diffusion) = (config.pressure, config.artificial_viscosity, config.laminar_viscosity, config.density_diffusion);
+    let laminar_walls = laminar && config.wall_slip != WallSlip::FreeSlip;
+    let (x_i, me) = (p.position[i], neighbours[i]);
+    let (u_i, rho_i, m_i, reference) = (me.velocity, me.density, me.mass, config.reference_point);
+    let inv_rho_i = 1.0 / rho_i;
     let mut rates = Rates::default();
-    scratch.grid.for_each_neighbour(&p.position, x_i, |j, x_ij, r| {
+    let sums = &mut rates;
+    // A move closure holds its own copies of these constants, which the compiler keeps in
+    // registers; through captured references it would reload them at every pair.
+    scratch.grid.for_each_neighbour(&p.position, &x_i, move |j, x_ij, r| {
         if j == i {
             return;
         }
+        let rates = &mut *sums;
+        let n = &neighbours[j];
         let is_wall = j >= nf;
-        let (m_j, rho_j) = (p.mass[j], p.density[j]);
         let f = kernel.gradient_factor(r);
-        let grad = x_ij * f;
-        let mut acc = SVector::<f64, D>::zeros();
-        if config.pressure {
-            acc += grad * momentum::pressure_coefficient(m_j, p_over_rho2[i], p_over_rho2[j]);
+        let u_ij = u_i - n.velocity;
+        // One division serves both viscous terms: 1/((r^2 + eta^2) rho_ij) and, times rho_ij,
+        // 1/(r^2 + eta^2).
+        let rho_ij = 0.5 * (rho_i + n.density);
+        let inv_r2_rho = 1.0 / ((r * r + eta2) * rho_ij);
+        let mut grad_coefficient = 0.0;
+        if pressure {
+            grad_coefficient += momentum::pressure_coefficient(n.mass, me.p_over_rho2, n.p_over_rho2);
         }
-        if config.artificial_viscosity {
+        if artificial {
             // Walls are at rest in the tank frame.
-            let u_ij = if is_wall { *u_i } else { u_i - velocities[j] };
-            let pi_ij = viscosity::artificial_viscosity(config.alpha, c0, h, &u_ij, &x_ij, r, 0.5 * (rho_i + rho_j));
-            acc -= grad * (m_j * pi_ij);
+            let u_av = if is_wall { u_i } else { u_ij };
+            grad_coefficient -= n.mass * viscosity::artificial_viscosity(alpha, c0, h, &u_av, &x_ij, inv_r2_rho);
         }
-        if config.laminar_viscosity && !(is_wall && config.wall_slip == WallSlip::FreeSlip) {
-            acc += (u_i - velocities[j]) * viscosity::laminar_viscosity_coefficient(m_j, config.nu, rho_i, rho_j, f, r, h);
+        let mut acc = x_ij * (f * grad_coefficient);
+        if laminar && (laminar_walls || !is_wall) {
+            acc += u_ij * viscosity::laminar_viscosity_coefficient(nu, n.volume, n.mass * inv_rho_i, f, r, inv_r2_rho * rho_ij);
         }
         if is_wall {
             rates.wall_acceleration += acc;
-            let arm = to_world(&(x_i - x_ij)) - config.reference_point;
-            rates.wall_moment += arm.cross(&to_world(&(-acc * p.mass[i])));
-        } else if config.density_diffusion != DensityDiffusion::Off {
-            let zero = SVector::zeros();
-            let (g_i, g_j) = match config.density_diffusion {
-                DensityDiffusion::Renormalised => (&renormalised[i].density_gradient, &renormalised[j].density_gradient),
-                _ => (&zero, &zero),
-            };
-            let psi = continuity::psi(config.density_diffusion, rho_i, rho_j, g_i, g_j, &x_ij);
-            rates.diffusion += continuity::diffusion_pair(psi, f, volume[j]);
+            let arm = to_world(&(x_i - x_ij)) - reference;
+            rates.wall_moment += arm.cross(&to_world(&(-acc * m_i)));
+        } else if diffusion != DensityDiffusion::Off {
+            let psi = continuity::psi(diffusion, rho_i, n.density, &me.density_gradient, &n.density_gradient, &x_ij);
+            rates.diffusion += continuity::diffusion_pair(psi, f, n.volume);
         }
         rates.acceleration += acc;
     });
-    rates.acceleration += frame.body_acceleration(x_i, u_i);
+    rates.acceleration += frame.body_acceleration(&x_i, &u_i);
     rates.diffusion = continuity::diffusion_rate(config.delta, h, c0, rates.diffusion);
     rates
 }

@@ -6,21 +6,19 @@ use nalgebra::SVector;
 /// The seed's regulariser eta^2 = 0.001 h^2 in the denominators of eqs. 16-17.
 pub const REGULARISER: f64 = 1e-3;
 
-/// Eq. 17: Pi_ij = -alpha c_ij mu_ij / rho_ij for approaching pairs, 0 otherwise.
+/// Eq. 17: Pi_ij = -alpha c_ij mu_ij / rho_ij for approaching pairs, 0 otherwise, with
+/// mu_ij = h u_ij . x_ij / (r^2 + eta^2); `inv_r2_rho` = 1/((r^2 + eta^2) rho_ij). Without a
+/// branch: min(u_ij . x_ij, 0) vanishes for receding pairs, about half of them, whose branch
+/// would mispredict.
 #[inline]
-pub fn artificial_viscosity<const D: usize>(alpha: f64, c_ij: f64, h: f64, u_ij: &SVector<f64, D>, x_ij: &SVector<f64, D>, r: f64, rho_ij: f64) -> f64 {
-    let approach = u_ij.dot(x_ij);
-    if approach >= 0.0 {
-        return 0.0;
-    }
-    let mu = h * approach / (r * r + REGULARISER * h * h);
-    -alpha * c_ij * mu / rho_ij
+pub fn artificial_viscosity<const D: usize>(alpha: f64, c_ij: f64, h: f64, u_ij: &SVector<f64, D>, x_ij: &SVector<f64, D>, inv_r2_rho: f64) -> f64 {
+    -alpha * c_ij * h * u_ij.dot(x_ij).min(0.0) * inv_r2_rho
 }
 
-/// Eq. 16, laminar term: m_j nu (rho_i + rho_j)/(rho_i rho_j) (x_ij . grad W)/(r^2 + 0.001 h^2);
-/// times u_ij gives du_i/dt (Morris et al. 1997).
+/// Eq. 16, laminar term: m_j nu (rho_i + rho_j)/(rho_i rho_j) (x_ij . grad W)/(r^2 + 0.001 h^2),
+/// written nu (V_j + m_j/rho_i) F r^2/(r^2 + 0.001 h^2) so that no pair divides by a density;
+/// `inv_r2` = 1/(r^2 + 0.001 h^2). Times u_ij gives du_i/dt (Morris et al. 1997).
 #[inline]
-pub fn laminar_viscosity_coefficient(m_j: f64, nu: f64, rho_i: f64, rho_j: f64, gradient_factor: f64, r: f64, h: f64) -> f64 {
-    let x_dot_grad = gradient_factor * r * r;
-    m_j * nu * (rho_i + rho_j) / (rho_i * rho_j) * x_dot_grad / (r * r + REGULARISER * h * h)
+pub fn laminar_viscosity_coefficient(nu: f64, v_j: f64, m_j_over_rho_i: f64, gradient_factor: f64, r: f64, inv_r2: f64) -> f64 {
+    nu * (v_j + m_j_over_rho_i) * gradient_factor * r * r * inv_r2
 }
