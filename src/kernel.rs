@@ -12,6 +12,8 @@ pub struct WendlandC2<const D: usize> {
     h: f64,
     alpha: f64,
     inv_h: f64,
+    /// -5 alpha / h^2, the constant of F, so that a pair multiplies it by t^3 only.
+    gradient_scale: f64,
 }
 
 impl<const D: usize> WendlandC2<D> {
@@ -22,7 +24,7 @@ impl<const D: usize> WendlandC2<D> {
             3 => 21.0 / (16.0 * PI * h * h * h),
             _ => panic!("WendlandC2 is defined for 2 and 3 dimensions, not {D}"),
         };
-        Self { h, alpha, inv_h: 1.0 / h }
+        Self { h, alpha, inv_h: 1.0 / h, gradient_scale: -5.0 * alpha / (h * h) }
     }
 
     pub fn h(&self) -> f64 {
@@ -53,7 +55,7 @@ impl<const D: usize> WendlandC2<D> {
             return 0.0;
         }
         let t = 1.0 - 0.5 * q;
-        -5.0 * self.alpha * t * t * t * self.inv_h * self.inv_h
+        self.gradient_scale * (t * t * t)
     }
 
     /// grad_i W(x_i - x_j), with `x_ij = x_i - x_j`.

@@ -592,9 +592,10 @@ fn fluid_rates<const D: usize>(config: &Config<D>, frame: &TankFrame<D>, p: &Par
             grad_coefficient += momentum::pressure_coefficient(n.mass, me.p_over_rho2, n.p_over_rho2);
         }
         if artificial {
-            // Walls are at rest in the tank frame.
-            let u_av = if is_wall { u_i } else { u_ij };
-            grad_coefficient -= n.mass * viscosity::artificial_viscosity(alpha, c0, h, &u_av, &x_ij, inv_r2_rho);
+            // Walls are at rest in the tank frame. Choosing the scalar u . x rather than the
+            // vector u: without AVX a vector select costs 7 instructions.
+            let approach = if is_wall { u_i.dot(&x_ij) } else { u_ij.dot(&x_ij) };
+            grad_coefficient -= n.mass * viscosity::artificial_viscosity(alpha, c0, h, approach, inv_r2_rho);
         }
         let mut acc = x_ij * (f * grad_coefficient);
         if laminar && (laminar_walls || !is_wall) {
