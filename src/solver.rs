@@ -186,6 +186,8 @@ struct Scratch<const D: usize> {
     grid: CellGrid<D>,
     positions: Vec<SVector<f64, D>>,
     velocities: Vec<SVector<f64, D>>,
+    /// u_p of every particle; the walls' stay zero (at rest in the tank frame), so that the
+    /// continuity pass reads any neighbour's without asking which kind it is.
     predicted_velocity: Vec<SVector<f64, D>>,
     continuity_rate: Vec<f64>,
     renormalised: Vec<Renormalised<D>>,
@@ -215,7 +217,7 @@ impl<const D: usize> Solver<D> {
             grid,
             positions: particles.position.clone(),
             velocities: particles.velocity.clone(),
-            predicted_velocity: vec![SVector::zeros(); nf],
+            predicted_velocity: vec![SVector::zeros(); n],
             continuity_rate: vec![0.0; nf],
             renormalised: vec![Renormalised::default(); nf],
             walls: Vec::with_capacity(n - nf),
@@ -388,12 +390,12 @@ fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &mut
     let p = &mut state.particles;
     let nf = p.n_fluid;
     scratch
-        .predicted_velocity
+        .predicted_velocity[..nf]
         .par_iter_mut()
         .zip(p.velocity[..nf].par_iter().zip(state.acceleration.par_iter()))
         .for_each(|(u_p, (u, a))| *u_p = nm.predict_velocity(u, a, dt));
     scratch.positions.clone_from(&p.position);
-    scratch.positions[..nf].par_iter_mut().zip(scratch.predicted_velocity.par_iter()).for_each(|(x, u_p)| *x = nm.midpoint(x, u_p, dt));
+    scratch.positions[..nf].par_iter_mut().zip(scratch.predicted_velocity[..nf].par_iter()).for_each(|(x, u_p)| *x = nm.midpoint(x, u_p, dt));
     wrap_periodic(config, &mut scratch.positions[..nf]);
     scratch.grid.build(&scratch.positions, nf);
 
@@ -407,8 +409,7 @@ fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &mut
             if j == i {
                 return;
             }
-            let u_j = if j < nf { u_p[j] } else { SVector::zeros() };
-            *sum_ref += continuity::velocity_divergence(mass[j], &(u_i - u_j), &kernel.gradient(&x_ij, r));
+            *sum_ref += continuity::velocity_divergence(mass[j], &(u_i - u_p[j]), &kernel.gradient(&x_ij, r));
         });
         *rate = sum;
     });
