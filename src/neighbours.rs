@@ -14,7 +14,9 @@ use std::ops::Range;
 #[derive(Clone, Debug)]
 pub struct CellGrid<const D: usize> {
     origin: SVector<f64, D>,
-    cell_size: SVector<f64, D>,
+    /// 1 / cell size: a query multiplies instead of dividing (a division per axis and query
+    /// costs more than the rest of locating the cell).
+    inv_cell_size: SVector<f64, D>,
     dims: [usize; D],
     n_cells: usize,
     /// Period along x when x is periodic.
@@ -42,21 +44,24 @@ impl<const D: usize> CellGrid<D> {
     /// A grid over the box [lower, upper] with cells of at least `support`.
     pub fn new(lower: SVector<f64, D>, upper: SVector<f64, D>, support: f64, period_x: Option<f64>) -> Self {
         let mut dims = [1usize; D];
-        let mut cell_size = SVector::<f64, D>::repeat(support);
+        // Cells a hair wider than the support, so that the rounding in locating a cell does not
+        // put two particles within the support two cells apart.
+        let cell = support * (1.0 + 1e-12);
+        let mut cell_size = SVector::<f64, D>::repeat(cell);
         let mut origin = lower;
         for a in 0..D {
             if a == 0 && let Some(period) = period_x {
-                dims[a] = ((period / support).floor() as usize).max(3);
+                dims[a] = ((period / cell).floor() as usize).max(3);
                 assert!(period >= 3.0 * support, "a periodic axis needs at least 3 kernel supports");
                 cell_size[a] = period / dims[a] as f64;
                 origin[a] = 0.0;
             } else {
-                dims[a] = (((upper[a] - lower[a]) / support).floor() as usize).max(1);
+                dims[a] = (((upper[a] - lower[a]) / cell).floor() as usize).max(1);
             }
         }
         Self {
             origin,
-            cell_size,
+            inv_cell_size: cell_size.map(|s| 1.0 / s),
             dims,
             n_cells: dims.iter().product(),
             period_x,
@@ -72,7 +77,7 @@ impl<const D: usize> CellGrid<D> {
         let mut c = [0usize; D];
         for a in 0..D {
             // Truncating the clamped quotient is its floor, without a call to libm's floor.
-            let k = ((x[a] - self.origin[a]) / self.cell_size[a]).max(0.0) as usize;
+            let k = ((x[a] - self.origin[a]) * self.inv_cell_size[a]).max(0.0) as usize;
             c[a] = k.min(self.dims[a] - 1);
         }
         c
