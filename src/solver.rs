@@ -526,8 +526,8 @@ fn extrapolate_walls<const D: usize>(config: &Config<D>, frame: &TankFrame<D>, p
     (nf..pr.len())
         .into_par_iter()
         .map(|w| {
-            let x_w = &pr.position[w];
             let mut sums = WallSums::default();
+            let x_w = &pr.position[w];
             grid.for_each_fluid_neighbour(&pr.position, x_w, |f, x_wf, r| {
                 sums.add(kernel.value(r), pr.pressure[f], pr.density[f], &x_wf, &velocities[f]);
             });
