@@ -61,7 +61,7 @@ fn dam_break_ladder() {
     let scene = example_scene("dam_break");
     let a = scene.fill.column_length.unwrap();
     for n in [20.0, 40.0, 80.0] {
-        for (t, z, z_exp) in dam_break_front(&with_dx(&scene, a / n)).unwrap() {
+        for (t, z, z_exp) in dam_break_front(&with_dx(&scene, a / n)).unwrap().0 {
             println!("| {n} | {t:.3} | {z:.3} | {z_exp:.3} | {:+.1} % |", 100.0 * (z / z_exp - 1.0));
         }
     }

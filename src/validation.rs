@@ -66,13 +66,16 @@ pub fn hydrostatic<const D: usize>(scene: &Scene, settled_from: f64) -> Result<H
     })
 }
 
-/// Dam-break front against Martin & Moyce at their points with 1 <= T <= 3: (T, Z, Z_exp).
-pub fn dam_break_front(scene: &Scene) -> Result<Vec<(f64, f64, f64)>, SolverError> {
+/// Dam-break front against Martin & Moyce at their points with 1 <= T <= 3: (T, Z, Z_exp),
+/// and the steps the run took.
+pub fn dam_break_front(scene: &Scene) -> Result<(Vec<(f64, f64, f64)>, u64), SolverError> {
     let a = scene.fill.column_length.expect("a dam-break scene has a column");
     let g = vertical_gravity(scene);
+    let mut steps = 0;
     let series = sample::<2, _>(scene, |s| {
         let p = &s.state().particles;
         let front = p.fluid().map(|i| p.position[i][0]).fold(f64::MIN, f64::max);
+        steps = s.state().steps;
         (s.time() * (2.0 * g / a).sqrt(), front / a)
     })?;
     let at = |t: f64| {
@@ -80,7 +83,7 @@ pub fn dam_break_front(scene: &Scene) -> Result<Vec<(f64, f64, f64)>, SolverErro
         let ((t0, z0), (t1, z1)) = (series[k - 1], series[k]);
         z0 + (z1 - z0) * (t - t0) / (t1 - t0)
     };
-    Ok(reference::MARTIN_MOYCE_2_25_IN.iter().filter(|(t, _)| (1.0..=3.0).contains(t)).map(|&(t, z)| (t, at(t), z)).collect())
+    Ok((reference::MARTIN_MOYCE_2_25_IN.iter().filter(|(t, _)| (1.0..=3.0).contains(t)).map(|&(t, z)| (t, at(t), z)).collect(), steps))
 }
 
 /// First-mode free decay: (measured omega, linear theory omega, damping ratio), read off the

@@ -5,7 +5,7 @@ use slosh::validation::{dam_break_front, example_scene};
 
 #[test]
 fn surge_front_follows_martin_and_moyce() {
-    for (t, z, z_exp) in dam_break_front(&example_scene("dam_break")).unwrap() {
+    for (t, z, z_exp) in dam_break_front(&example_scene("dam_break")).unwrap().0 {
         eprintln!("dam break T = {t:.3}: Z = {z:.3}, Martin & Moyce {z_exp:.3} ({:+.1} %)", 100.0 * (z / z_exp - 1.0));
         assert!((z / z_exp - 1.0).abs() < 0.10, "front at T = {t}: {z} vs {z_exp}");
     }
