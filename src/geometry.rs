@@ -4,7 +4,9 @@
 use crate::eos::Tait;
 use crate::frame::vertical_axis;
 use crate::particles::Particles;
-use crate::scene::{Motion, Scene};
+use crate::frame::to_solver;
+use crate::scene::{Droplet, DropletShape, Motion, Scene};
+use nalgebra::Vector3;
 use nalgebra::SVector;
 use std::f64::consts::PI;
 
@@ -72,6 +74,17 @@ pub fn initial_elevation(scene: &Scene, x: f64) -> f64 {
     }
 }
 
+/// Whether lattice point p (solver axes) lies strictly inside the droplet.
+fn in_droplet<const D: usize>(droplet: &Droplet, p: &SVector<f64, D>) -> bool {
+    let centre: SVector<f64, D> = to_solver(&Vector3::from(droplet.centre));
+    let semi: SVector<f64, D> = to_solver(&Vector3::from(droplet.semi_axes));
+    let d = (p - centre).component_div(&semi);
+    match droplet.shape {
+        DropletShape::Box => d.amax() < 1.0,
+        DropletShape::Ellipsoid => d.norm_squared() < 1.0,
+    }
+}
+
 /// Builds the particles of a scene: fluid at rest with hydrostatic density, walls around it.
 pub fn build<const D: usize>(scene: &Scene, eos: &Tait) -> Particles<D> {
     let step = spacing::<D>(scene);
@@ -83,7 +96,7 @@ pub fn build<const D: usize>(scene: &Scene, eos: &Tait) -> Particles<D> {
         _ => scene.tank.height,
     });
     let axes: Vec<Vec<Coordinate>> =
-        (0..D).map(|a| axis_coordinates(extents[a], step[a], layers, !(a == 0 && scene.tank.periodic_x))).collect();
+        (0..D).map(|a| axis_coordinates(extents[a], step[a], layers, scene.tank.walls && !(a == 0 && scene.tank.periodic_x))).collect();
     let cell_volume = step.product();
     let fill = scene.fill.height;
     let column = scene.fill.column_length.unwrap_or(scene.tank.length);
@@ -102,6 +115,8 @@ pub fn build<const D: usize>(scene: &Scene, eos: &Tait) -> Particles<D> {
             q[z] *= stretch;
             let pressure = -rho0 * g_vertical * (fill * stretch - q[z]);
             fluid.push((q, eos.density(pressure), rho0 * cell_volume * stretch));
+        } else if scene.fill.droplet.as_ref().is_some_and(|d| in_droplet(d, &p)) {
+            fluid.push((p, rho0, rho0 * cell_volume));
         }
     });
 

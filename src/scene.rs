@@ -28,6 +28,7 @@ pub struct Scene {
     pub fluid: Fluid,
     pub numerics: Numerics,
     pub physics: Physics,
+    pub surface_tension: SurfaceTension,
     pub motion: Motion,
     pub output: Output,
 }
@@ -44,6 +45,8 @@ pub struct Tank {
     pub reference_point: [f64; 3],
     /// Periodic along x instead of side walls (channel flows).
     pub periodic_x: bool,
+    /// Wall particles around the tank; false leaves the liquid free in space (droplets).
+    pub walls: bool,
 }
 
 /// Liquid region at t = 0: a layer of `height`, or a block `[0, column_length]` against the left
@@ -53,6 +56,27 @@ pub struct Tank {
 pub struct Fill {
     pub height: f64,
     pub column_length: Option<f64>,
+    /// A droplet of liquid in addition to the layer (set `height = 0` for the droplet alone).
+    pub droplet: Option<Droplet>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DropletShape {
+    /// A rectangle (2D) or box (3D) of half-sizes `semi_axes`.
+    Box,
+    /// An ellipse or ellipsoid of semi-axes `semi_axes`.
+    Ellipsoid,
+}
+
+/// Liquid on the lattice points inside a shape centred at `centre` (tank frame, x y z), at
+/// rest density; it must lie in the tank box, walls or not.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Droplet {
+    pub shape: DropletShape,
+    pub centre: [f64; 3],
+    pub semi_axes: [f64; 3],
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -111,6 +135,36 @@ pub enum WallSlip {
     FreeSlip,
 }
 
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SurfaceTensionModel {
+    None,
+    /// Continuum surface force with contact angle (seed eqs. 25-36).
+    Csf,
+    /// Pairwise inter-particle force (seed eq. 39).
+    Pairwise,
+    /// CSF in divergence form (seed eq. 40).
+    CsfDivergence,
+}
+
+/// Surface tension and wetting (issue 5). Nothing of it runs when `model = "none"`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SurfaceTension {
+    pub model: SurfaceTensionModel,
+    /// Surface tension sigma [N/m].
+    pub sigma: f64,
+    /// Static contact angle on the walls, measured through the liquid [degrees].
+    pub contact_angle: f64,
+    /// A liquid particle is on the free surface when the smallest eigenvalue of B_i is at or
+    /// below this (Marrone et al. 2010).
+    pub surface_threshold: f64,
+    /// Pairwise fluid-fluid strength s_ff [N in 3D, N/m in 2D]; absent = calibrated from sigma.
+    pub fluid_strength: Option<f64>,
+    /// Pairwise fluid-wall strength s_fw; absent = from the contact angle by Young's law.
+    pub wall_strength: Option<f64>,
+}
+
 /// One switch per term of the momentum equation (eq. 16).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -166,6 +220,7 @@ impl Default for Scene {
             fluid: Fluid::default(),
             numerics: Numerics::default(),
             physics: Physics::default(),
+            surface_tension: SurfaceTension::default(),
             motion: Motion::None,
             output: Output::default(),
         }
@@ -176,13 +231,13 @@ impl Default for Scene {
 /// mode is 10 Hz (shared/reference/analytic.md).
 impl Default for Tank {
     fn default() -> Self {
-        Self { length: 7.2e-3, width: 5.0e-3, height: 7.2e-3, reference_point: [0.0; 3], periodic_x: false }
+        Self { length: 7.2e-3, width: 5.0e-3, height: 7.2e-3, reference_point: [0.0; 3], periodic_x: false, walls: true }
     }
 }
 
 impl Default for Fill {
     fn default() -> Self {
-        Self { height: 3.6e-3, column_length: None }
+        Self { height: 3.6e-3, column_length: None, droplet: None }
     }
 }
 
@@ -215,6 +270,12 @@ impl Default for Numerics {
 impl Default for Physics {
     fn default() -> Self {
         Self { pressure: true, artificial_viscosity: true, laminar_viscosity: true, body_force: true, wall_slip: WallSlip::NoSlip }
+    }
+}
+
+impl Default for SurfaceTension {
+    fn default() -> Self {
+        Self { model: SurfaceTensionModel::None, sigma: 0.0728, contact_angle: 90.0, surface_threshold: 0.75, fluid_strength: None, wall_strength: None }
     }
 }
 
@@ -273,7 +334,7 @@ impl Scene {
     /// Particle count the scene will create, fluid and wall together.
     pub fn estimated_particles(&self) -> f64 {
         let dx = self.numerics.dx;
-        let layers = self.wall_layers(self.numerics.dx) as f64;
+        let layers = if self.tank.walls { self.wall_layers(self.numerics.dx) as f64 } else { 0.0 };
         let wall = if self.tank.periodic_x { 0.0 } else { 2.0 * layers };
         let along = |extent: f64, walls: f64| (extent / dx).round() + walls;
         let (nx, nz) = (along(self.tank.length, wall), along(self.tank.height, 2.0 * layers));
@@ -343,6 +404,8 @@ impl Scene {
         if particles * BYTES_PER_PARTICLE_BOUND as f64 > memory {
             return Err(invalid("numerics.dx", n.dx, format!("gives about {particles:.3e} particles, which need more than the {:.1} GiB of memory available", memory / 2f64.powi(30))));
         }
+        self.validate_droplet()?;
+        self.validate_surface_tension()?;
         self.validate_motion()?;
         let o = &self.output;
         in_range("output.end_time", o.end_time, 0.0, f64::MAX)?;
@@ -354,6 +417,42 @@ impl Scene {
                     return Err(invalid("output.probes", format!("{p:?}"), format!("must lie in the tank, x in [0, {}], y in [0, {}]", self.tank.length, self.tank.width)));
                 }
             }
+        }
+        Ok(())
+    }
+
+    fn validate_droplet(&self) -> Result<(), SceneError> {
+        let Some(d) = &self.fill.droplet else { return Ok(()) };
+        if d.centre.iter().any(|c| !c.is_finite()) {
+            return Err(invalid("fill.droplet.centre", format!("{:?}", d.centre), "must be finite"));
+        }
+        let extents = [self.tank.length, self.tank.width, self.tank.height];
+        let axes: &[usize] = if self.dimension == 3 { &[0, 1, 2] } else { &[0, 2] };
+        for &a in axes {
+            let s = d.semi_axes[a];
+            if !(s.is_finite() && s >= self.numerics.dx) {
+                return Err(invalid("fill.droplet.semi_axes", format!("{:?}", d.semi_axes), format!("must be at least dx = {} along x, z (and y in 3D)", self.numerics.dx)));
+            }
+            if !(d.centre[a] - s >= 0.0 && d.centre[a] + s <= extents[a]) {
+                return Err(invalid("fill.droplet.centre", format!("{:?}", d.centre), format!("with fill.droplet.semi_axes {:?} must keep the droplet in the tank [0, {}] x [0, {}] x [0, {}]", d.semi_axes, extents[0], extents[1], extents[2])));
+            }
+        }
+        Ok(())
+    }
+
+    fn validate_surface_tension(&self) -> Result<(), SceneError> {
+        let st = &self.surface_tension;
+        let in_range = |field: &'static str, v: f64, lo: f64, hi: f64| {
+            if v.is_finite() && v >= lo && v <= hi { Ok(()) } else { Err(invalid(field, v, format!("must lie in [{lo}, {hi}]"))) }
+        };
+        in_range("surface_tension.sigma", st.sigma, 0.0, 10.0)?;
+        in_range("surface_tension.contact_angle", st.contact_angle, 0.0, 180.0)?;
+        in_range("surface_tension.surface_threshold", st.surface_threshold, 0.05, 1.0)?;
+        if let Some(s) = st.fluid_strength {
+            in_range("surface_tension.fluid_strength", s, 0.0, f64::MAX)?;
+        }
+        if let Some(s) = st.wall_strength {
+            in_range("surface_tension.wall_strength", s, 0.0, f64::MAX)?;
         }
         Ok(())
     }
