@@ -4,6 +4,7 @@
 //! Co-Simulation layer around `simulation::Simulation`.
 
 pub mod boundary;
+pub mod contact_angle;
 pub mod continuity;
 pub mod eos;
 pub mod frame;
@@ -16,10 +17,12 @@ pub mod neighbours;
 pub mod newmark;
 pub mod oscillator;
 pub mod coupling;
+pub mod pairwise_force;
 pub mod particles;
 pub mod renormalisation;
 pub mod scene;
 pub mod solver;
+pub mod surface_tension;
 pub mod timestep;
 pub mod viscosity;
 pub mod worker_pool;

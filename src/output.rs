@@ -16,7 +16,7 @@ pub fn csv_header(probes: usize) -> String {
     cols.extend(["fluid_mass", "kinetic_energy", "potential_energy"].iter().map(|s| s.to_string()));
     cols.extend((0..probes).map(|k| format!("probe_{k}")));
     cols.extend(
-        ["max_velocity", "max_density_deviation", "fluid_particles", "dt", "dt_limit", "dt_cfl", "dt_force", "dt_viscous", "steps"]
+        ["max_velocity", "max_density_deviation", "fluid_particles", "dt", "dt_limit", "dt_cfl", "dt_force", "dt_viscous", "dt_capillary", "steps"]
             .iter()
             .map(|s| s.to_string()),
     );
@@ -35,7 +35,7 @@ pub fn csv_row(d: &Diagnostics) -> String {
     cols.push(d.fluid_particles.to_string());
     cols.push(format!("{:e}", d.dt));
     cols.push(d.dt_limit.to_string());
-    cols.extend([d.limits.cfl, d.limits.force, d.limits.viscous].iter().map(|c| format!("{c:e}")));
+    cols.extend([d.limits.cfl, d.limits.force, d.limits.viscous, d.limits.capillary].iter().map(|c| format!("{c:e}")));
     cols.push(d.steps.to_string());
     cols.join(",")
 }

@@ -10,6 +10,33 @@ pub fn sloshing_frequency(n: usize, length: f64, depth: f64, g: f64, sigma_over_
     ((g * k + sigma_over_rho * k.powi(3)) * (k * depth).tanh()).sqrt()
 }
 
+/// omega_n of a free 2D droplet's mode n, small amplitude, inviscid: omega^2 = (n^3 - n) sigma / (rho R^3).
+pub fn droplet_frequency_2d(n: usize, sigma: f64, rho: f64, radius: f64) -> f64 {
+    let n = n as f64;
+    ((n.powi(3) - n) * sigma / (rho * radius.powi(3))).sqrt()
+}
+
+/// H^D / V of a circular cap (2D, area A = R^2 (theta - sin theta cos theta)) or a spherical
+/// cap (3D, V = pi/3 R^3 (2 + cos theta)(1 - cos theta)^2) of height H = R (1 - cos theta) and
+/// contact angle theta through the liquid; it rises monotonically from 0 to 4/pi (2D) or
+/// 6/pi (3D) as theta goes from 0 to pi.
+pub fn cap_height_ratio<const D: usize>(theta: f64) -> f64 {
+    let c = theta.cos();
+    if D == 2 { (1.0 - c).powi(2) / (theta - theta.sin() * c) } else { 3.0 * (1.0 - c) / (PI * (2.0 + c)) }
+}
+
+/// The contact angle of a cap of height H and volume V (area in 2D), by bisection on
+/// `cap_height_ratio`.
+pub fn cap_angle<const D: usize>(height: f64, volume: f64) -> f64 {
+    let target = height.powi(D as i32) / volume;
+    let (mut lo, mut hi) = (1e-6, PI);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if cap_height_ratio::<D>(mid) < target { lo = mid } else { hi = mid }
+    }
+    0.5 * (lo + hi)
+}
+
 /// m_n / m_liq = 8 tanh(k_n h) / (k_n^3 L^2 h) for odd n (even modes give no net force).
 pub fn sloshing_mass_fraction(n: usize, length: f64, depth: f64) -> f64 {
     if n % 2 == 0 {
@@ -72,6 +99,15 @@ mod tests {
         let f = |l: f64, s: f64| sloshing_frequency(1, l, 0.5 * l, 9.81, s) / (2.0 * PI);
         assert!((f(11.29e-3, 0.0728 / 998.0) - 10.0).abs() < 0.01);
         assert!((f(7.16e-3, 0.0) - 10.0).abs() < 0.01);
+    }
+
+    /// A half circle (theta = 90 deg) of radius R: H = R, A = pi R^2 / 2; a half sphere: V = 2 pi R^3 / 3.
+    #[test]
+    fn cap_angle_inverts_the_half_circle_and_half_sphere() {
+        assert!((cap_angle::<2>(1.0, PI / 2.0) - PI / 2.0).abs() < 1e-9);
+        assert!((cap_angle::<3>(1.0, 2.0 * PI / 3.0) - PI / 2.0).abs() < 1e-9);
+        // theta = 60 deg, R = 1: H = 1/2, A = pi/3 - sqrt(3)/4.
+        assert!((cap_angle::<2>(0.5, PI / 3.0 - 3f64.sqrt() / 4.0) - PI / 3.0).abs() < 1e-9);
     }
 
     #[test]

@@ -17,7 +17,10 @@ use crate::neighbours::CellGrid;
 use crate::newmark::Newmark;
 use crate::particles::Particles;
 use crate::renormalisation::{self, Renormalised};
-use crate::scene::{DensityDiffusion, Scene, WallSlip};
+use crate::contact_angle::ContactAngle;
+use crate::pairwise_force::Pairwise;
+use crate::scene::{DensityDiffusion, Scene, SurfaceTensionModel, WallSlip};
+use crate::surface_tension::{self, Csf, Form, Neighbourhood};
 use crate::timestep::{self, Factors, Limit, Limits};
 use crate::viscosity;
 use crate::worker_pool::WorkerPool;
@@ -58,13 +61,22 @@ pub struct Config<const D: usize> {
     pub fixed_dt: Option<f64>,
     pub max_density_deviation: f64,
     pub tank_extent: SVector<f64, D>,
+    /// Whether the tank has wall particles (false: a free droplet).
+    pub walls: bool,
     pub periodic_x: Option<f64>,
+    /// The CSF models (eqs. 25-36, 40); None when off.
+    pub csf: Option<Csf>,
+    /// The pairwise force (eq. 39); None when off.
+    pub pairwise: Option<Pairwise>,
+    /// sigma / rho0 of the surface-tension model that is on, for the capillary step limit.
+    pub capillarity: Option<f64>,
     pub reference_point: Vector3<f64>,
 }
 
 impl<const D: usize> Config<D> {
     pub fn new(scene: &Scene) -> Self {
         let n = &scene.numerics;
+        let st = &scene.surface_tension;
         let h = scene.smoothing_length();
         let tank_extent = SVector::<f64, D>::from_fn(|a, _| match (D, a) {
             (_, 0) => scene.tank.length,
@@ -92,7 +104,11 @@ impl<const D: usize> Config<D> {
             fixed_dt: n.fixed_dt,
             max_density_deviation: n.max_density_deviation,
             tank_extent,
+            walls: scene.tank.walls,
             periodic_x: scene.tank.periodic_x.then_some(scene.tank.length),
+            csf: csf::<D>(scene),
+            pairwise: pairwise::<D>(scene),
+            capillarity: (st.model != SurfaceTensionModel::None && st.sigma > 0.0).then_some(st.sigma / scene.fluid.density),
             reference_point: Vector3::from(scene.tank.reference_point),
         }
     }
@@ -107,6 +123,24 @@ impl<const D: usize> Config<D> {
         let kinematics = if self.body_force { *kinematics } else { TankKinematics::default() };
         TankFrame::new(&gravity, &kinematics)
     }
+}
+
+fn csf<const D: usize>(scene: &Scene) -> Option<Csf> {
+    let st = &scene.surface_tension;
+    let form = match st.model {
+        SurfaceTensionModel::Csf => Form::ContactAngle,
+        SurfaceTensionModel::CsfDivergence => Form::Divergence,
+        _ => return None,
+    };
+    let (dx, threshold) = (scene.numerics.dx, st.surface_threshold);
+    let delta_integral = surface_tension::surface_delta(&WendlandC2::<D>::new(scene.smoothing_length()), dx, threshold);
+    Some(Csf { form, sigma: st.sigma, threshold, contact_angle: ContactAngle::new(st.contact_angle, dx), delta_integral })
+}
+
+fn pairwise<const D: usize>(scene: &Scene) -> Option<Pairwise> {
+    let st = &scene.surface_tension;
+    (st.model == SurfaceTensionModel::Pairwise)
+        .then(|| Pairwise::calibrated::<D>(st.sigma, st.contact_angle, scene.numerics.dx, 2.0 * scene.smoothing_length(), st.fluid_strength, st.wall_strength))
 }
 
 /// Force and moment the liquid exerts on the tank through the wall interactions, world axes
@@ -166,6 +200,8 @@ struct Scratch<const D: usize> {
     /// Per particle V = m/rho and P/rho^2, computed once per evaluation instead of per pair.
     volume: Vec<f64>,
     p_over_rho2: Vec<f64>,
+    /// The CSF gathers; empty when no CSF model is on.
+    csf: surface_tension::Buffers<D>,
     rates: Vec<Rates<D>>,
 }
 
@@ -196,6 +232,7 @@ impl<const D: usize> Solver<D> {
             walls: Vec::with_capacity(n - nf),
             volume: vec![0.0; n],
             p_over_rho2: vec![0.0; n],
+            csf: if config.csf.is_some() { surface_tension::Buffers::new(nf) } else { surface_tension::Buffers::default() },
             rates: vec![Rates::default(); nf],
         };
         let state = State {
@@ -207,7 +244,7 @@ impl<const D: usize> Solver<D> {
             diffusion_previous: vec![0.0; nf],
             kinematics,
             loads: Loads::default(),
-            limits: Limits { cfl: f64::INFINITY, force: f64::INFINITY, viscous: f64::INFINITY },
+            limits: Limits { cfl: f64::INFINITY, force: f64::INFINITY, viscous: f64::INFINITY, capillary: f64::INFINITY },
             last_dt: 0.0,
             last_limit: Limit::Cfl,
         };
@@ -283,6 +320,7 @@ impl<const D: usize> Solver<D> {
             + bytes(&s.walls)
             + bytes(&s.volume)
             + bytes(&s.p_over_rho2)
+            + s.csf.memory_bytes()
             + bytes(&s.rates)
     }
 
@@ -426,7 +464,7 @@ fn check_drift<const D: usize>(config: &Config<D>, state: &State<D>) -> Result<(
     let p = &state.particles;
     let tolerance = config.h;
     let outside = p.position[..p.n_fluid].par_iter().position_first(|x| {
-        (0..D).any(|a| !(config.periodic_x.is_some() && a == 0) && !(x[a] >= -tolerance && x[a] <= config.tank_extent[a] + tolerance))
+        config.walls && (0..D).any(|a| !(config.periodic_x.is_some() && a == 0) && !(x[a] >= -tolerance && x[a] <= config.tank_extent[a] + tolerance))
     });
     if let Some(i) = outside {
         return Err(format!("fluid particle {i} left the tank at {:?}", to_world(&p.position[i]).as_slice()));
@@ -456,7 +494,7 @@ fn limits<const D: usize>(config: &Config<D>, state: &State<D>) -> Limits {
     let max_speed = p.velocity[..p.n_fluid].par_iter().map(|u| u.norm()).reduce(|| 0.0, f64::max);
     let max_acceleration = state.acceleration.par_iter().map(|a| a.norm()).reduce(|| 0.0, f64::max);
     let nu = config.laminar_viscosity.then_some(config.nu);
-    Limits::new(&config.factors, config.h, config.eos.c0, max_speed, max_acceleration, nu)
+    Limits::new(&config.factors, config.h, config.eos.c0, max_speed, max_acceleration, nu, config.capillarity)
 }
 
 /// The force evaluation at the state's positions and densities, with `scratch.velocities` as
@@ -477,6 +515,9 @@ fn evaluate<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &
     });
     if config.density_diffusion == DensityDiffusion::Renormalised {
         renormalise(config, p, scratch);
+    }
+    if let Some(csf) = &config.csf {
+        surface_tension_pass(config, csf, p, scratch);
     }
     let mut rates = std::mem::take(&mut scratch.rates);
     let scratch_view: &Scratch<D> = scratch;
@@ -531,6 +572,17 @@ fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &m
     });
 }
 
+/// The three CSF gathers into `scratch.csf.acceleration`.
+fn surface_tension_pass<const D: usize>(config: &Config<D>, csf: &Csf, p: &Particles<D>, scratch: &mut Scratch<D>) {
+    let buffers = &mut scratch.csf;
+    let nb = Neighbourhood { grid: &scratch.grid, kernel: &config.kernel, positions: &p.position, volume: &scratch.volume, density: &p.density, n_fluid: p.n_fluid };
+    buffers.normals.par_iter_mut().enumerate().for_each(|(i, out)| *out = surface_tension::normals(csf, &nb, i));
+    let normals = &buffers.normals;
+    buffers.smoothed.par_iter_mut().enumerate().for_each(|(i, out)| *out = surface_tension::smoothed(csf, &nb, normals, i));
+    let smoothed = &buffers.smoothed;
+    buffers.acceleration.par_iter_mut().enumerate().for_each(|(i, out)| *out = surface_tension::acceleration(csf, &nb, smoothed, i));
+}
+
 /// Eq. 16 and the delta-SPH rate of liquid particle i, and what its wall neighbours take.
 fn fluid_rates<const D: usize>(config: &Config<D>, frame: &TankFrame<D>, p: &Particles<D>, scratch: &Scratch<D>, i: usize) -> Rates<D> {
     let nf = p.n_fluid;
@@ -560,6 +612,9 @@ fn fluid_rates<const D: usize>(config: &Config<D>, frame: &TankFrame<D>, p: &Par
         if config.laminar_viscosity && !(is_wall && config.wall_slip == WallSlip::FreeSlip) {
             acc += (u_i - velocities[j]) * viscosity::laminar_viscosity_coefficient(m_j, config.nu, rho_i, rho_j, f, r, h);
         }
+        if let Some(pairwise) = &config.pairwise {
+            acc += pairwise.acceleration(is_wall, &x_ij, r, p.mass[i]);
+        }
         if is_wall {
             rates.wall_acceleration += acc;
             let arm = to_world(&(x_i - x_ij)) - config.reference_point;
@@ -576,6 +631,9 @@ fn fluid_rates<const D: usize>(config: &Config<D>, frame: &TankFrame<D>, p: &Par
         rates.acceleration += acc;
     });
     rates.acceleration += frame.body_acceleration(x_i, u_i);
+    if config.csf.is_some() {
+        rates.acceleration += scratch.csf.acceleration[i];
+    }
     rates.diffusion = continuity::diffusion_rate(config.delta, h, c0, rates.diffusion);
     rates
 }

@@ -1,5 +1,5 @@
 //! Explicit WCSPH time-step limits (Morris et al. 1997; Adami et al. 2012): the step is the
-//! smallest of the acoustic CFL, body-force and viscous limits.
+//! smallest of the acoustic CFL, body-force, viscous and capillary (Brackbill et al. 1992) limits.
 
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -9,6 +9,7 @@ pub enum Limit {
     Cfl,
     Force,
     Viscous,
+    Capillary,
     Fixed,
     /// Shortened to land on the end of the communication or output interval.
     Landing,
@@ -20,6 +21,7 @@ impl fmt::Display for Limit {
             Limit::Cfl => "cfl",
             Limit::Force => "force",
             Limit::Viscous => "viscous",
+            Limit::Capillary => "capillary",
             Limit::Fixed => "fixed",
             Limit::Landing => "landing",
         })
@@ -32,6 +34,7 @@ pub struct Limits {
     pub cfl: f64,
     pub force: f64,
     pub viscous: f64,
+    pub capillary: f64,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -42,18 +45,20 @@ pub struct Factors {
 }
 
 impl Limits {
-    /// 0.25 h/(c0 + |u|max), 0.25 sqrt(h/|a|max), 0.125 h^2/nu (with the scene's factors).
-    pub fn new(factors: &Factors, h: f64, c0: f64, max_speed: f64, max_acceleration: f64, nu: Option<f64>) -> Self {
+    /// 0.25 h/(c0 + |u|max), 0.25 sqrt(h/|a|max), 0.125 h^2/nu (with the scene's factors), and
+    /// 0.25 sqrt(rho h^3 / (2 pi sigma)) with `sigma_over_rho` when surface tension is on.
+    pub fn new(factors: &Factors, h: f64, c0: f64, max_speed: f64, max_acceleration: f64, nu: Option<f64>, sigma_over_rho: Option<f64>) -> Self {
         let force = if max_acceleration > 0.0 { factors.force * (h / max_acceleration).sqrt() } else { f64::INFINITY };
         let viscous = match nu {
             Some(nu) if nu > 0.0 => factors.viscous * h * h / nu,
             _ => f64::INFINITY,
         };
-        Self { cfl: factors.cfl * h / (c0 + max_speed), force, viscous }
+        let capillary = sigma_over_rho.map_or(f64::INFINITY, |s| 0.25 * (h.powi(3) / (2.0 * std::f64::consts::PI * s)).sqrt());
+        Self { cfl: factors.cfl * h / (c0 + max_speed), force, viscous, capillary }
     }
 
     pub fn smallest(&self) -> (f64, Limit) {
-        [(self.cfl, Limit::Cfl), (self.force, Limit::Force), (self.viscous, Limit::Viscous)]
+        [(self.cfl, Limit::Cfl), (self.force, Limit::Force), (self.viscous, Limit::Viscous), (self.capillary, Limit::Capillary)]
             .into_iter()
             .fold((f64::INFINITY, Limit::Cfl), |best, next| if next.0 < best.0 { next } else { best })
     }
@@ -80,11 +85,16 @@ mod tests {
     #[test]
     fn the_smallest_limit_wins_and_is_named() {
         let f = Factors { cfl: 0.25, force: 0.25, viscous: 0.125 };
-        let l = Limits::new(&f, 1e-3, 10.0, 0.0, 9.81, Some(1e-6));
+        let l = Limits::new(&f, 1e-3, 10.0, 0.0, 9.81, Some(1e-6), None);
         assert_eq!(l.smallest(), (l.cfl, Limit::Cfl));
         assert!((l.cfl - 2.5e-5).abs() < 1e-18);
-        let l = Limits::new(&f, 1e-3, 10.0, 0.0, 9.81, Some(1.0));
+        assert_eq!(l.capillary, f64::INFINITY);
+        let l = Limits::new(&f, 1e-3, 10.0, 0.0, 9.81, Some(1.0), None);
         assert_eq!(l.smallest().1, Limit::Viscous);
+        // Water, h = 1 mm: 0.25 sqrt(998e-9 / (2 pi 0.0728)) = 3.6927e-4 s, below the CFL step at c0 = 0.5 m/s.
+        let l = Limits::new(&f, 1e-3, 0.5, 0.0, 0.0, None, Some(0.0728 / 998.0));
+        assert_eq!(l.smallest().1, Limit::Capillary);
+        assert!((l.capillary / 3.6927e-4 - 1.0).abs() < 1e-4, "{}", l.capillary);
     }
 
     #[test]

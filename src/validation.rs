@@ -6,7 +6,7 @@ use crate::analysis;
 use crate::diagnostics::Observer;
 use crate::reference;
 use crate::run::{output_times, prescribed};
-use crate::scene::{Motion, Scene};
+use crate::scene::{Motion, Scene, SurfaceTensionModel};
 use crate::solver::{Solver, SolverError};
 
 /// Steps a solver through the scene's output times, calling `sample` at each.
@@ -93,7 +93,102 @@ pub fn free_decay<const D: usize>(scene: &Scene) -> Result<(f64, f64, f64), Solv
     })?;
     let (t, x): (Vec<f64>, Vec<f64>) = series.into_iter().unzip();
     let (omega, zeta) = analysis::damped_frequency(&t, &x).unwrap_or((f64::NAN, f64::NAN));
-    Ok((omega, reference::sloshing_frequency(1, scene.tank.length, scene.fill.height, vertical_gravity(scene), 0.0), zeta))
+    Ok((omega, reference::sloshing_frequency(1, scene.tank.length, scene.fill.height, vertical_gravity(scene), sigma_over_rho(scene)), zeta))
+}
+
+/// sigma / rho0 when a surface-tension model is on, else 0.
+pub fn sigma_over_rho(scene: &Scene) -> f64 {
+    if scene.surface_tension.model == SurfaceTensionModel::None { 0.0 } else { scene.surface_tension.sigma / scene.fluid.density }
+}
+
+/// Centre of mass and equivalent radius (of the circle or sphere of the liquid's volume at rest
+/// density) of a droplet.
+fn droplet_centre_radius<const D: usize>(s: &Solver<D>) -> (nalgebra::SVector<f64, D>, f64) {
+    let p = &s.state().particles;
+    let mass: f64 = p.fluid().map(|i| p.mass[i]).sum();
+    let centre = p.fluid().map(|i| p.position[i] * p.mass[i]).sum::<nalgebra::SVector<f64, D>>() / mass;
+    let volume = mass / s.config().eos.rho0;
+    let radius = if D == 2 { (volume / std::f64::consts::PI).sqrt() } else { (3.0 * volume / (4.0 * std::f64::consts::PI)).cbrt() };
+    (centre, radius)
+}
+
+/// A free droplet relaxed to rest: the pressure inside against Laplace's sigma/R (2D) or
+/// 2 sigma/R (3D).
+#[derive(Clone, Debug)]
+pub struct Laplace {
+    pub radius: f64,
+    /// Mean pressure of the particles within R/2 of the centre, averaged over the outputs from
+    /// `settled_from` on.
+    pub pressure_jump: f64,
+    pub expected: f64,
+    /// Largest liquid speed over the same outputs (the parasitic currents).
+    pub max_velocity: f64,
+    /// Largest and smallest distance of the outermost particles from the centre, over R, at the end.
+    pub outer_radius_range: (f64, f64),
+}
+
+impl Laplace {
+    pub fn error(&self) -> f64 {
+        self.pressure_jump / self.expected - 1.0
+    }
+}
+
+pub fn laplace<const D: usize>(scene: &Scene, settled_from: f64) -> Result<Laplace, SolverError> {
+    let samples = sample::<D, _>(scene, |s| {
+        let (centre, radius) = droplet_centre_radius(s);
+        let p = &s.state().particles;
+        let inner: Vec<usize> = p.fluid().filter(|&i| (p.position[i] - centre).norm() < 0.5 * radius).collect();
+        let pressure = inner.iter().map(|&i| p.pressure[i]).sum::<f64>() / inner.len() as f64;
+        let speed = p.fluid().map(|i| p.velocity[i].norm()).fold(0.0, f64::max);
+        let distances: Vec<f64> = p.fluid().map(|i| (p.position[i] - centre).norm() / radius).collect();
+        (s.time(), radius, pressure, speed, distances)
+    })?;
+    let settled: Vec<_> = samples.iter().filter(|s| s.0 >= settled_from - 1e-9).collect();
+    let radius = samples[0].1;
+    // The outermost particles: those beyond R - dx.
+    let shell = 1.0 - scene.numerics.dx / radius;
+    let last = &samples[samples.len() - 1].4;
+    let outer = last.iter().filter(|&&d| d > shell);
+    Ok(Laplace {
+        radius,
+        pressure_jump: settled.iter().map(|s| s.2).sum::<f64>() / settled.len() as f64,
+        expected: (D - 1) as f64 * scene.surface_tension.sigma / radius,
+        max_velocity: settled.iter().map(|s| s.3).fold(0.0, f64::max),
+        outer_radius_range: (outer.clone().copied().fold(0.0, f64::max), outer.copied().fold(f64::MAX, f64::min)),
+    })
+}
+
+/// Mode-2 oscillation of a free 2D droplet, read off the swing of its second moment
+/// sum m (x^2 - z^2): (measured omega, omega_2 of (n^3 - n) sigma / (rho R^3), damping ratio).
+pub fn droplet_oscillation(scene: &Scene) -> Result<(f64, f64, f64), SolverError> {
+    let series = sample::<2, _>(scene, |s| {
+        let (centre, _) = droplet_centre_radius(s);
+        let p = &s.state().particles;
+        let moment = p.fluid().map(|i| {
+            let d = p.position[i] - centre;
+            p.mass[i] * (d[0] * d[0] - d[1] * d[1])
+        });
+        (s.time(), moment.sum::<f64>())
+    })?;
+    let (t, v): (Vec<f64>, Vec<f64>) = series.into_iter().unzip();
+    let (omega, zeta) = analysis::damped_frequency(&t, &v).unwrap_or((f64::NAN, f64::NAN));
+    let solver = Solver::<2>::new(scene, Default::default())?;
+    let (_, radius) = droplet_centre_radius(&solver);
+    Ok((omega, reference::droplet_frequency_2d(2, scene.surface_tension.sigma, scene.fluid.density, radius), zeta))
+}
+
+/// Contact angle [degrees] of a sessile droplet on the floor at the end of the run, from its
+/// height H (the top particle plus half a spacing) and its volume at rest density, through the
+/// cap relations of reference::cap_height_ratio.
+pub fn sessile_contact_angle<const D: usize>(scene: &Scene) -> Result<f64, SolverError> {
+    let last = sample::<D, _>(scene, |s| {
+        let p = &s.state().particles;
+        let top = p.fluid().map(|i| p.position[i][D - 1]).fold(f64::MIN, f64::max);
+        let volume = p.fluid().map(|i| p.mass[i]).sum::<f64>() / s.config().eos.rho0;
+        (top + 0.5 * scene.numerics.dx, volume)
+    })?;
+    let (height, volume) = last[last.len() - 1];
+    Ok(reference::cap_angle::<D>(height, volume).to_degrees())
 }
 
 /// Forced surge: amplitudes of the total and the sloshing force at the forcing frequency,
