@@ -3,11 +3,13 @@
 //!
 //!     cargo run --release --example validation_study [CASE]
 //!
-//! CASE is one of hydrostatic, dam_break, sloshing, surge, poiseuille, hydrostatic_3d_fine;
-//! without it all run (about an hour on 2 cores).
+//! CASE is one of hydrostatic, dam_break, sloshing, surge, poiseuille, hydrostatic_3d_fine,
+//! surface_tension, surface_tension_cost; without it all run (about an hour and a half on 2 cores).
 
-use slosh::scene::{Motion, Scene};
-use slosh::validation::{dam_break_front, example_scene, forced_surge, free_decay, hydrostatic, poiseuille};
+use slosh::run::prescribed;
+use slosh::scene::{Motion, Scene, SurfaceTensionModel};
+use slosh::solver::Solver;
+use slosh::validation::{dam_break_front, droplet_oscillation, example_scene, forced_surge, free_decay, hydrostatic, laplace, poiseuille, sessile_contact_angle};
 use std::time::Instant;
 
 fn with_dx(scene: &Scene, dx: f64) -> Scene {
@@ -121,15 +123,79 @@ fn poiseuille_ladder() {
     println!();
 }
 
+/// The surface-tension checks of tests/surface_tension.rs at CI resolution and finer.
+fn surface_tension_ladder() {
+    println!("## Surface tension (CSF unless noted)\n");
+    println!("| case | resolution | measured | reference | error | wall time [s] |");
+    println!("| --- | --- | --- | --- | --- | --- |");
+    let two = example_scene("laplace_2d");
+    for n in [20.0, 40.0] {
+        let s = with_dx(&two, 1.0e-3 / n);
+        let (r, secs) = timed(|| laplace::<2>(&s, 0.7 * s.output.end_time).unwrap());
+        println!("| 2D Laplace p_inside [Pa] (parasitic max \\|u\\| {:.1e} m/s) | R/{n} | {:.2} | {:.2} | {:+.2} % | {secs:.0} |", r.max_velocity, r.pressure_jump, r.expected, 100.0 * r.error());
+    }
+    let three = example_scene("laplace_3d");
+    let (r, secs) = timed(|| laplace::<3>(&three, 0.7 * three.output.end_time).unwrap());
+    println!("| 3D Laplace p_inside [Pa] (parasitic max \\|u\\| {:.1e} m/s) | R/8, h = 1.5 dx | {:.2} | {:.2} | {:+.2} % | {secs:.0} |", r.max_velocity, r.pressure_jump, r.expected, 100.0 * r.error());
+    let ((w, w0, _), secs) = timed(|| droplet_oscillation(&example_scene("droplet_oscillation")).unwrap());
+    println!("| 2D droplet mode 2, omega [rad/s] | R/20 | {w:.2} | {w0:.2} | {:+.2} % | {secs:.0} |", 100.0 * (w / w0 - 1.0));
+    for (model, theta) in [(SurfaceTensionModel::Csf, 60.0), (SurfaceTensionModel::Csf, 90.0), (SurfaceTensionModel::Csf, 120.0), (SurfaceTensionModel::Pairwise, 90.0)] {
+        let mut s = example_scene("sessile_droplet");
+        s.surface_tension.model = model;
+        s.surface_tension.contact_angle = theta;
+        let (angle, secs) = timed(|| sessile_contact_angle::<2>(&s).unwrap());
+        println!("| 2D sessile contact angle [deg], {model:?} | R/20 | {angle:.1} | {theta} | {:+.1} deg | {secs:.0} |", angle - theta);
+    }
+    let slosh = example_scene("capillary_sloshing");
+    let ((w, w0, _), secs) = timed(|| free_decay::<2>(&slosh).unwrap());
+    println!("| capillary-gravity sloshing omega_1 [rad/s] | L/40 | {w:.3} | {w0:.3} | {:+.2} % | {secs:.0} |", 100.0 * (w / w0 - 1.0));
+    let mut off = slosh.clone();
+    off.surface_tension.model = SurfaceTensionModel::None;
+    let ((w, w0, _), secs) = timed(|| free_decay::<2>(&off).unwrap());
+    println!("| same, surface tension off, vs gravity only | L/40 | {w:.3} | {w0:.3} | {:+.2} % | {secs:.0} |", 100.0 * (w / w0 - 1.0));
+    println!();
+}
+
+/// Particle-steps per second of the millimetre tank (2D, capillary_sloshing.toml at L/80)
+/// with each surface-tension model, 2 threads, median of 5 runs of 50 steps.
+fn surface_tension_cost() {
+    println!("## Cost of the surface-tension models\n");
+    println!("| model | fluid | ms/step | M particle-steps/s |");
+    println!("| --- | --- | --- | --- |");
+    let mut base = example_scene("capillary_sloshing");
+    base.numerics.dx = base.tank.length / 80.0;
+    base.numerics.threads = 2;
+    for model in [SurfaceTensionModel::None, SurfaceTensionModel::Csf, SurfaceTensionModel::CsfDivergence, SurfaceTensionModel::Pairwise] {
+        let mut s = base.clone();
+        s.surface_tension.model = model;
+        let kinematics = prescribed(&s);
+        let mut solver = Solver::<2>::new(&s, kinematics(0.0)).unwrap();
+        let mut times: Vec<f64> = (0..5)
+            .map(|_| {
+                let (dt, _) = solver.stable_dt();
+                let t0 = solver.time();
+                let (_, secs) = timed(|| solver.advance_to(t0 + 50.0 * dt, &kinematics).unwrap());
+                secs / 50.0
+            })
+            .collect();
+        times.sort_by(f64::total_cmp);
+        let n = solver.state().particles.n_fluid;
+        println!("| {model:?} | {n} | {:.2} | {:.3} |", 1e3 * times[2], n as f64 / times[2] / 1e6);
+    }
+    println!();
+}
+
 fn main() {
     let only = std::env::args().nth(1);
-    let cases: [(&str, fn()); 6] = [
+    let cases: [(&str, fn()); 8] = [
         ("hydrostatic", hydrostatic_ladder),
         ("dam_break", dam_break_ladder),
         ("sloshing", sloshing_ladder),
         ("surge", surge_ladder),
         ("poiseuille", poiseuille_ladder),
         ("hydrostatic_3d_fine", hydrostatic_3d_fine),
+        ("surface_tension", surface_tension_ladder),
+        ("surface_tension_cost", surface_tension_cost),
     ];
     for (name, run) in cases {
         if only.as_deref().is_none_or(|o| o == name) {

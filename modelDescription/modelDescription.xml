@@ -82,66 +82,78 @@
     <!-- 21 --><ScalarVariable name="motion.free_decay_amplitude" valueReference="21" description="initial free-surface tilt eta = A cos(pi x / tank.length) of a free-decay test; 0 = liquid at rest" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- 22 --><ScalarVariable name="tank.acceleration.x" valueReference="100" description="tank acceleration along x (tank axes)" causality="input" variability="continuous">
+    <!-- 22 --><ScalarVariable name="surface_tension.model" valueReference="22" description="surface-tension model: 0 none, 1 CSF with contact angle (seed eqs. 25-36), 2 pairwise force (eq. 39), 3 CSF in divergence form (eq. 40)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="0"/>
+    </ScalarVariable>
+    <!-- 23 --><ScalarVariable name="surface_tension.sigma" valueReference="23" description="surface tension sigma" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" max="10" start="0.0728"/>
+    </ScalarVariable>
+    <!-- 24 --><ScalarVariable name="surface_tension.contact_angle" valueReference="24" description="static contact angle on the walls, through the liquid" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg" min="0" max="180" start="90"/>
+    </ScalarVariable>
+    <!-- 25 --><ScalarVariable name="surface_tension.surface_threshold" valueReference="25" description="a particle is on the free surface when the smallest eigenvalue of B_i is at or below this" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.05" max="1" start="0.75"/>
+    </ScalarVariable>
+    <!-- 26 --><ScalarVariable name="surface_tension.fluid_strength" valueReference="26" description="pairwise fluid-fluid strength s_ff (N in 3D, N/m in 2D); 0 = calibrated from sigma on the lattice" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 27 --><ScalarVariable name="surface_tension.wall_strength" valueReference="27" description="pairwise fluid-wall strength s_fw; 0 = s_ff (1 + cos theta) / 2 (Young)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 28 --><ScalarVariable name="tank.acceleration.x" valueReference="100" description="tank acceleration along x (tank axes)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 23 --><ScalarVariable name="tank.acceleration.y" valueReference="101" description="tank acceleration along y (tank axes; no effect in 2D)" causality="input" variability="continuous">
+    <!-- 29 --><ScalarVariable name="tank.acceleration.y" valueReference="101" description="tank acceleration along y (tank axes; no effect in 2D)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 24 --><ScalarVariable name="tank.acceleration.z" valueReference="102" description="tank acceleration along z, up (tank axes)" causality="input" variability="continuous">
+    <!-- 30 --><ScalarVariable name="tank.acceleration.z" valueReference="102" description="tank acceleration along z, up (tank axes)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 25 --><ScalarVariable name="force.x" valueReference="200" description="total force of the liquid on the tank along x" causality="output" variability="continuous" initial="calculated">
+    <!-- 31 --><ScalarVariable name="force.x" valueReference="200" description="total force of the liquid on the tank along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 26 --><ScalarVariable name="force.y" valueReference="201" description="total force of the liquid on the tank along y" causality="output" variability="continuous" initial="calculated">
+    <!-- 32 --><ScalarVariable name="force.y" valueReference="201" description="total force of the liquid on the tank along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 27 --><ScalarVariable name="force.z" valueReference="202" description="total force of the liquid on the tank along z" causality="output" variability="continuous" initial="calculated">
+    <!-- 33 --><ScalarVariable name="force.z" valueReference="202" description="total force of the liquid on the tank along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 28 --><ScalarVariable name="sloshing_force.x" valueReference="203" description="force.x minus that of the liquid frozen rigid, m (g - a)" causality="output" variability="continuous" initial="calculated">
+    <!-- 34 --><ScalarVariable name="sloshing_force.x" valueReference="203" description="force.x minus that of the liquid frozen rigid, m (g - a)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 29 --><ScalarVariable name="sloshing_force.y" valueReference="204" description="force.y minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
+    <!-- 35 --><ScalarVariable name="sloshing_force.y" valueReference="204" description="force.y minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 30 --><ScalarVariable name="sloshing_force.z" valueReference="205" description="force.z minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
+    <!-- 36 --><ScalarVariable name="sloshing_force.z" valueReference="205" description="force.z minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 31 --><ScalarVariable name="moment.x" valueReference="206" description="moment of the liquid's force about the tank origin, x" causality="output" variability="continuous" initial="calculated">
+    <!-- 37 --><ScalarVariable name="moment.x" valueReference="206" description="moment of the liquid's force about the tank origin, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 32 --><ScalarVariable name="moment.y" valueReference="207" description="moment of the liquid's force about the tank origin, y" causality="output" variability="continuous" initial="calculated">
+    <!-- 38 --><ScalarVariable name="moment.y" valueReference="207" description="moment of the liquid's force about the tank origin, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 33 --><ScalarVariable name="moment.z" valueReference="208" description="moment of the liquid's force about the tank origin, z" causality="output" variability="continuous" initial="calculated">
+    <!-- 39 --><ScalarVariable name="moment.z" valueReference="208" description="moment of the liquid's force about the tank origin, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 34 --><ScalarVariable name="kinetic_energy" valueReference="209" description="kinetic energy of the liquid relative to the tank" causality="output" variability="continuous" initial="calculated">
+    <!-- 40 --><ScalarVariable name="kinetic_energy" valueReference="209" description="kinetic energy of the liquid relative to the tank" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 35 --><ScalarVariable name="probe_left.elevation" valueReference="210" description="free-surface elevation above the still level 5 % of the length in from the left wall (x = 0)" causality="output" variability="continuous" initial="calculated">
+    <!-- 41 --><ScalarVariable name="probe_left.elevation" valueReference="210" description="free-surface elevation above the still level 5 % of the length in from the left wall (x = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 36 --><ScalarVariable name="probe_right.elevation" valueReference="211" description="free-surface elevation above the still level 5 % of the length in from the right wall" causality="output" variability="continuous" initial="calculated">
+    <!-- 42 --><ScalarVariable name="probe_right.elevation" valueReference="211" description="free-surface elevation above the still level 5 % of the length in from the right wall" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 37 --><ScalarVariable name="solver.dt" valueReference="212" description="size of the last internal time step" causality="output" variability="continuous" initial="calculated">
+    <!-- 43 --><ScalarVariable name="solver.dt" valueReference="212" description="size of the last internal time step" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 38 --><ScalarVariable name="solver.steps" valueReference="213" description="internal time steps since the start" causality="output" variability="discrete" initial="calculated">
+    <!-- 44 --><ScalarVariable name="solver.steps" valueReference="213" description="internal time steps since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
       <Unknown index="33"/>
@@ -150,14 +162,14 @@
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
       <Unknown index="33"/>
@@ -166,6 +178,12 @@
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -238,15 +238,20 @@ pub fn poiseuille(scene: &Scene) -> Result<Vec<(f64, f64)>, SolverError> {
 }
 
 /// The scenes under examples/scenes, built into the library so tools find them anywhere.
-const EXAMPLE_SCENES: [(&str, &str); 9] = [
+const EXAMPLE_SCENES: [(&str, &str); 14] = [
+    ("capillary_sloshing", include_str!("../examples/scenes/capillary_sloshing.toml")),
     ("dam_break", include_str!("../examples/scenes/dam_break.toml")),
+    ("droplet_oscillation", include_str!("../examples/scenes/droplet_oscillation.toml")),
     ("forced_surge", include_str!("../examples/scenes/forced_surge.toml")),
     ("free_decay", include_str!("../examples/scenes/free_decay.toml")),
     ("free_decay_3d", include_str!("../examples/scenes/free_decay_3d.toml")),
     ("hydrostatic", include_str!("../examples/scenes/hydrostatic.toml")),
     ("hydrostatic_3d", include_str!("../examples/scenes/hydrostatic_3d.toml")),
+    ("laplace_2d", include_str!("../examples/scenes/laplace_2d.toml")),
+    ("laplace_3d", include_str!("../examples/scenes/laplace_3d.toml")),
     ("millimetre_tank", include_str!("../examples/scenes/millimetre_tank.toml")),
     ("poiseuille", include_str!("../examples/scenes/poiseuille.toml")),
+    ("sessile_droplet", include_str!("../examples/scenes/sessile_droplet.toml")),
     ("table_motion", include_str!("../examples/scenes/table_motion.toml")),
 ];
 

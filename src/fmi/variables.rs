@@ -2,7 +2,7 @@
 //! get/set functions are all generated from it.
 
 use crate::diagnostics::Diagnostics;
-use crate::scene::{Motion, Scene};
+use crate::scene::{Motion, Scene, SurfaceTensionModel};
 
 /// Everything a variable can be bound to: the scene (parameters), the VTK folder, the inputs
 /// and the outputs of the last communication point.
@@ -170,6 +170,29 @@ pub static VARIABLES: &[Variable] = &[
             set: Some(|v, x| v.scene.motion = if x == 0.0 { Motion::None } else { Motion::FreeDecay { amplitude: x } }),
         })
     },
+    parameter("surface_tension.model", 22, NO_UNIT, ZERO, Some(3.0), "surface-tension model: 0 none, 1 CSF with contact angle (seed eqs. 25-36), 2 pairwise force (eq. 39), 3 CSF in divergence form (eq. 40)", Access::Integer {
+        get: |v| match v.scene.surface_tension.model {
+            SurfaceTensionModel::None => 0,
+            SurfaceTensionModel::Csf => 1,
+            SurfaceTensionModel::Pairwise => 2,
+            SurfaceTensionModel::CsfDivergence => 3,
+        },
+        // The table's min/max has been checked before a setter runs, so x is 0 to 3.
+        set: Some(|v, x| {
+            v.scene.surface_tension.model = [SurfaceTensionModel::None, SurfaceTensionModel::Csf, SurfaceTensionModel::Pairwise, SurfaceTensionModel::CsfDivergence][x as usize]
+        }),
+    }),
+    parameter("surface_tension.sigma", 23, Some("N/m"), ZERO, Some(10.0), "surface tension sigma", real!(scene.surface_tension.sigma)),
+    parameter("surface_tension.contact_angle", 24, Some("deg"), ZERO, Some(180.0), "static contact angle on the walls, through the liquid", real!(scene.surface_tension.contact_angle)),
+    parameter("surface_tension.surface_threshold", 25, NO_UNIT, Some(0.05), Some(1.0), "a particle is on the free surface when the smallest eigenvalue of B_i is at or below this", real!(scene.surface_tension.surface_threshold)),
+    parameter("surface_tension.fluid_strength", 26, NO_UNIT, ZERO, None, "pairwise fluid-fluid strength s_ff (N in 3D, N/m in 2D); 0 = calibrated from sigma on the lattice", Access::Real {
+        get: |v| v.scene.surface_tension.fluid_strength.unwrap_or(0.0),
+        set: Some(|v, x| v.scene.surface_tension.fluid_strength = (x != 0.0).then_some(x)),
+    }),
+    parameter("surface_tension.wall_strength", 27, NO_UNIT, ZERO, None, "pairwise fluid-wall strength s_fw; 0 = s_ff (1 + cos theta) / 2 (Young)", Access::Real {
+        get: |v| v.scene.surface_tension.wall_strength.unwrap_or(0.0),
+        set: Some(|v, x| v.scene.surface_tension.wall_strength = (x != 0.0).then_some(x)),
+    }),
     input("tank.acceleration.x", 100, "m/s2", "tank acceleration along x (tank axes)", real!(acceleration[0])),
     input("tank.acceleration.y", 101, "m/s2", "tank acceleration along y (tank axes; no effect in 2D)", real!(acceleration[1])),
     input("tank.acceleration.z", 102, "m/s2", "tank acceleration along z, up (tank axes)", real!(acceleration[2])),

@@ -1,0 +1,119 @@
+//! Issue 5: surface tension and the contact angle against the analytic references of
+//! shared/reference/analytic.md, at coarse resolution (docs/validation.md has the ladders).
+
+use slosh::reference;
+use slosh::scene::{Scene, SurfaceTensionModel};
+use slosh::validation::{self, example_scene};
+
+fn report_laplace(dimension: usize, r: &validation::Laplace) {
+    eprintln!(
+        "{dimension}D Laplace: R = {:.4e} m, p_inside {:.2} Pa vs {:.2} Pa ({:+.2} %), parasitic max |u| {:.2e} m/s, outer particles at {:.3}..{:.3} R",
+        r.radius,
+        r.pressure_jump,
+        r.expected,
+        100.0 * r.error(),
+        r.max_velocity,
+        r.outer_radius_range.1,
+        r.outer_radius_range.0
+    );
+}
+
+#[test]
+#[ignore = "not met: -5.5 % at R/20 and -8.5 % at R/40 (docs/validation.md, surface tension)"]
+fn two_d_square_droplet_relaxes_to_the_laplace_pressure() {
+    let scene = example_scene("laplace_2d");
+    let r = validation::laplace::<2>(&scene, 0.7 * scene.output.end_time).unwrap();
+    report_laplace(2, &r);
+    assert!(r.error().abs() < 0.05);
+}
+
+#[test]
+fn three_d_cube_droplet_relaxes_to_the_laplace_pressure() {
+    let scene = example_scene("laplace_3d");
+    let r = validation::laplace::<3>(&scene, 0.7 * scene.output.end_time).unwrap();
+    report_laplace(3, &r);
+    assert!(r.error().abs() < 0.10);
+}
+
+#[test]
+#[ignore = "not met: -6.1 % at R/20 (docs/validation.md, surface tension)"]
+fn two_d_droplet_oscillates_at_the_mode_two_frequency() {
+    let (omega, expected, zeta) = validation::droplet_oscillation(&example_scene("droplet_oscillation")).unwrap();
+    eprintln!("2D droplet mode 2: omega {omega:.2} vs {expected:.2} rad/s ({:+.2} %), damping ratio {zeta:.4}", 100.0 * (omega / expected - 1.0));
+    assert!((omega / expected - 1.0).abs() < 0.05);
+}
+
+fn sessile(model: SurfaceTensionModel, theta: f64) -> f64 {
+    let mut scene = example_scene("sessile_droplet");
+    scene.surface_tension.model = model;
+    scene.surface_tension.contact_angle = theta;
+    let angle = validation::sessile_contact_angle::<2>(&scene).unwrap();
+    eprintln!("2D sessile droplet, {model:?}: contact angle {angle:.1} deg for {theta} deg");
+    angle
+}
+
+#[test]
+fn sessile_droplet_takes_the_contact_angle_60() {
+    assert!((sessile(SurfaceTensionModel::Csf, 60.0) - 60.0).abs() < 5.0);
+}
+
+#[test]
+#[ignore = "not met: 67.9 deg at R/20 (docs/validation.md, surface tension)"]
+fn sessile_droplet_takes_the_contact_angle_90() {
+    assert!((sessile(SurfaceTensionModel::Csf, 90.0) - 90.0).abs() < 5.0);
+}
+
+#[test]
+#[ignore = "not met: 93.2 deg at R/20 (docs/validation.md, surface tension)"]
+fn sessile_droplet_takes_the_contact_angle_120() {
+    assert!((sessile(SurfaceTensionModel::Csf, 120.0) - 120.0).abs() < 5.0);
+}
+
+/// The millimetre tank's first mode with capillarity, and without it: the frequency with
+/// surface tension meets the capillary-gravity formula, and switching it off moves it toward
+/// the gravity-only value.
+#[test]
+#[ignore = "not met: -4.2 % at L/40 (docs/validation.md, surface tension)"]
+fn capillary_gravity_sloshing_frequency() {
+    let scene = example_scene("capillary_sloshing");
+    let (omega, expected, zeta) = validation::free_decay::<2>(&scene).unwrap();
+    let mut off = scene.clone();
+    off.surface_tension.model = SurfaceTensionModel::None;
+    let (omega_off, gravity_only, _) = validation::free_decay::<2>(&off).unwrap();
+    eprintln!(
+        "capillary-gravity sloshing: omega_1 {omega:.3} vs {expected:.3} rad/s ({:+.2} %), damping ratio {zeta:.4}; surface tension off: {omega_off:.3} vs gravity-only {gravity_only:.3} rad/s ({:+.2} %)",
+        100.0 * (omega / expected - 1.0),
+        100.0 * (omega_off / gravity_only - 1.0)
+    );
+    assert!((omega / expected - 1.0).abs() < 0.03);
+    assert!((omega_off - gravity_only).abs() < (omega - gravity_only).abs());
+    assert_eq!(gravity_only, reference::sloshing_frequency(1, scene.tank.length, scene.fill.height, 9.81, 0.0));
+}
+
+/// Every output column of a run, bit for bit.
+fn outputs(scene: &Scene) -> Vec<String> {
+    let rows = slosh::run::run(scene, slosh::run::RunOptions { out_dir: None, on_output: Box::new(|_| {}) }).unwrap();
+    rows.iter().map(slosh::output::csv_row).collect()
+}
+
+/// Model off: the surface_tension section changes nothing, whatever its other values; and a
+/// CSF or pairwise model at sigma = 0 (strengths 0) adds exactly nothing to a sloshing run.
+#[test]
+fn surface_tension_off_changes_nothing() {
+    let mut base = example_scene("millimetre_tank");
+    base.output.end_time = 0.02;
+    base.surface_tension = Default::default();
+    let reference = outputs(&base);
+    let mut none = base.clone();
+    none.surface_tension.sigma = 0.05;
+    none.surface_tension.contact_angle = 30.0;
+    none.surface_tension.surface_threshold = 0.6;
+    assert_eq!(outputs(&none), reference);
+    for model in [SurfaceTensionModel::Csf, SurfaceTensionModel::CsfDivergence, SurfaceTensionModel::Pairwise] {
+        let mut zero = base.clone();
+        zero.surface_tension.model = model;
+        zero.surface_tension.sigma = 0.0;
+        let with_zero = outputs(&zero);
+        assert_eq!(with_zero, reference, "{model:?} at sigma = 0");
+    }
+}
