@@ -18,21 +18,23 @@ fn report_laplace(dimension: usize, r: &validation::Laplace) {
     );
 }
 
+/// The droplet of `scene_name` relaxed over the last 30 % of its run, within `bar` of Laplace.
+fn check_laplace<const D: usize>(scene_name: &str, bar: f64) {
+    let scene = example_scene(scene_name);
+    let r = validation::laplace::<D>(&scene, 0.7 * scene.output.end_time).unwrap();
+    report_laplace(D, &r);
+    assert!(r.error().abs() < bar);
+}
+
 #[test]
 #[ignore = "not met: -5.5 % at R/20 and -8.5 % at R/40 (docs/validation.md, surface tension)"]
 fn two_d_square_droplet_relaxes_to_the_laplace_pressure() {
-    let scene = example_scene("laplace_2d");
-    let r = validation::laplace::<2>(&scene, 0.7 * scene.output.end_time).unwrap();
-    report_laplace(2, &r);
-    assert!(r.error().abs() < 0.05);
+    check_laplace::<2>("laplace_2d", 0.05);
 }
 
 #[test]
 fn three_d_cube_droplet_relaxes_to_the_laplace_pressure() {
-    let scene = example_scene("laplace_3d");
-    let r = validation::laplace::<3>(&scene, 0.7 * scene.output.end_time).unwrap();
-    report_laplace(3, &r);
-    assert!(r.error().abs() < 0.10);
+    check_laplace::<3>("laplace_3d", 0.10);
 }
 
 #[test]
