@@ -9,6 +9,7 @@
     <Unit name="m2/s"><BaseUnit m="2" s="-1"/></Unit>
     <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
   </UnitDefinitions>
@@ -88,8 +89,8 @@
     <!-- 23 --><ScalarVariable name="surface_tension.sigma" valueReference="23" description="surface tension sigma" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="10" start="0.0728"/>
     </ScalarVariable>
-    <!-- 24 --><ScalarVariable name="surface_tension.contact_angle" valueReference="24" description="static contact angle on the walls, through the liquid" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="deg" min="0" max="180" start="90"/>
+    <!-- 24 --><ScalarVariable name="surface_tension.contact_angle" valueReference="24" description="static contact angle on the walls, through the liquid, in degrees" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="180" start="90"/>
     </ScalarVariable>
     <!-- 25 --><ScalarVariable name="surface_tension.surface_threshold" valueReference="25" description="a particle is on the free surface when the smallest eigenvalue of B_i is at or below this" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.05" max="1" start="0.75"/>

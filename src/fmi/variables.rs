@@ -183,7 +183,7 @@ pub static VARIABLES: &[Variable] = &[
         }),
     }),
     parameter("surface_tension.sigma", 23, Some("N/m"), ZERO, Some(10.0), "surface tension sigma", real!(scene.surface_tension.sigma)),
-    parameter("surface_tension.contact_angle", 24, Some("deg"), ZERO, Some(180.0), "static contact angle on the walls, through the liquid", real!(scene.surface_tension.contact_angle)),
+    parameter("surface_tension.contact_angle", 24, NO_UNIT, ZERO, Some(180.0), "static contact angle on the walls, through the liquid, in degrees", real!(scene.surface_tension.contact_angle)),
     parameter("surface_tension.surface_threshold", 25, NO_UNIT, Some(0.05), Some(1.0), "a particle is on the free surface when the smallest eigenvalue of B_i is at or below this", real!(scene.surface_tension.surface_threshold)),
     parameter("surface_tension.fluid_strength", 26, NO_UNIT, ZERO, None, "pairwise fluid-fluid strength s_ff (N in 3D, N/m in 2D); 0 = calibrated from sigma on the lattice", Access::Real {
         get: |v| v.scene.surface_tension.fluid_strength.unwrap_or(0.0),
