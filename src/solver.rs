@@ -133,8 +133,7 @@ fn csf<const D: usize>(scene: &Scene) -> Option<Csf> {
         _ => return None,
     };
     let (dx, threshold) = (scene.numerics.dx, st.surface_threshold);
-    let delta_integral = surface_tension::surface_delta(&WendlandC2::<D>::new(scene.smoothing_length()), dx, threshold);
-    Some(Csf { form, sigma: st.sigma, threshold, contact_angle: ContactAngle::new(st.contact_angle, dx), delta_integral })
+    Some(Csf { form, sigma: st.sigma, threshold, contact_angle: ContactAngle::new(st.contact_angle, dx) })
 }
 
 fn pairwise<const D: usize>(scene: &Scene) -> Option<Pairwise> {
@@ -580,7 +579,7 @@ fn surface_tension_pass<const D: usize>(config: &Config<D>, csf: &Csf, p: &Parti
     let normals = &buffers.normals;
     buffers.smoothed.par_iter_mut().enumerate().for_each(|(i, out)| *out = surface_tension::smoothed(csf, &nb, normals, i));
     let smoothed = &buffers.smoothed;
-    buffers.acceleration.par_iter_mut().enumerate().for_each(|(i, out)| *out = surface_tension::acceleration(csf, &nb, smoothed, i));
+    buffers.acceleration.par_iter_mut().enumerate().for_each(|(i, out)| *out = surface_tension::acceleration(csf, &nb, normals, smoothed, i));
 }
 
 /// Eq. 16 and the delta-SPH rate of liquid particle i, and what its wall neighbours take.

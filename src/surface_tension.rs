@@ -7,6 +7,22 @@
 //! n_i (eq. 25) is the outward normal; eq. 33 is then +div n, which is +1/R on a convex 2D
 //! droplet, and the force must be -sigma kappa n to pull it inward (eqs. 36 and 40 with the sign
 //! that makes tests/surface_tension.rs pass; eq. 36 as printed has the opposite sign).
+//!
+//! The surface delta: the force per unit volume sigma kappa n delta_s must add up, across the
+//! interface, to the pressure jump that the momentum equation's pressure term holds against it.
+//! That term, -sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2) grad W_ij, gives a particle at a uniform
+//! pressure P the outward push 2 P g_i / rho_i, with g_i = -sum_j grad W_ij V_j over the liquid
+//! and the walls (the colour gradient; a wall is liquid to it, as to the pressure term), on every
+//! particle within a kernel support of the surface, not on the surface particles alone. So the
+//! surface particles carry n delta_s = 2 sum_j g_j W_ij V_j / sum_k W_jk V_k over those
+//! particles j, each g_j shared among the surface particles k in its reach: the force summed
+//! across the interface is then sigma kappa times what the pressure term sums to, P = sigma
+//! kappa in equilibrium whatever the particle arrangement. (The renormalised normal of eq. 25
+//! on the surface particles alone integrates to 0.8-0.9 across the interface, and less as the
+//! surface layers pack closer.) The force keeps eq. 36's direction, the smoothed normal.
+//!
+//! Walls are liquid to eq. 25 too: a free surface meeting a wall has then no spurious normal
+//! component into it, and the contact angle (eqs. 27-32) turns the normal from there.
 
 use crate::contact_angle::{self, ContactAngle};
 use crate::kernel::WendlandC2;
@@ -30,50 +46,6 @@ pub struct Csf {
     pub sigma: f64,
     pub threshold: f64,
     pub contact_angle: ContactAngle,
-    /// The integral of |n| across a flat surface of the starting lattice (`surface_delta`).
-    pub delta_integral: f64,
-}
-
-/// The liquid's side of the interface alone carries the surface delta function: across a flat
-/// free surface of the square (cubic) lattice, sum over the surface layers of |n_i| dx is not 1
-/// but about 0.88 (h = 2 dx, threshold 0.75), so the force sigma kappa n, summed over the layers,
-/// would give 0.88 sigma kappa per unit area. This returns that sum, which the force is divided
-/// by so that the discrete delta function integrates to 1 as the continuous one does.
-pub fn surface_delta<const D: usize>(kernel: &WendlandC2<D>, dx: f64, threshold: f64) -> f64 {
-    let n = (kernel.support() / dx).ceil() as i64;
-    let width = (2 * n + 1) as usize;
-    let mut total = 0.0;
-    // Layer k below the surface: sums over the half lattice of layers m >= 0 below it.
-    for k in 0..2 * n {
-        let (mut b, mut b_tangential, mut gradient) = (0.0, 0.0, 0.0);
-        for m in 0..3 * n {
-            let dz = (m - k) as f64 * dx;
-            for cell in 0..width.pow(D as u32 - 1) {
-                let (mut r2, mut rest, mut first) = (dz * dz, cell, 0.0);
-                for axis in 1..D {
-                    let a = ((rest % width) as i64 - n) as f64 * dx;
-                    rest /= width;
-                    r2 += a * a;
-                    if axis == 1 {
-                        first = a;
-                    }
-                }
-                let r = r2.sqrt();
-                if r == 0.0 || r >= kernel.support() {
-                    continue;
-                }
-                let f = kernel.gradient_factor(r) * dx.powi(D as i32);
-                // x_ij = x_i - x_j has vertical part -dz (j is dz below... i.e. above when dz < 0).
-                b -= dz * dz * f;
-                b_tangential -= first * first * f;
-                gradient -= dz * f;
-            }
-        }
-        if b.min(b_tangential) <= threshold {
-            total += (gradient / b).abs() * dx;
-        }
-    }
-    total
 }
 
 /// What the first gather finds around liquid particle i.
@@ -81,30 +53,38 @@ pub fn surface_delta<const D: usize>(kernel: &WendlandC2<D>, dx: f64, threshold:
 pub struct Normals<const D: usize> {
     /// Eq. 25, outward.
     pub normal: SVector<f64, D>,
+    /// The colour gradient g_i over liquid and wall neighbours (module doc), outward.
+    pub colour_gradient: SVector<f64, D>,
     /// Smallest eigenvalue of B_i over liquid and wall neighbours: a wall is not a free surface.
     pub min_eigenvalue: f64,
     pub wall: contact_angle::WallSums<D>,
 }
 
-/// What the second gather gives a surface particle; zero elsewhere.
+/// What the second gather gives a particle within a kernel support of a surface particle;
+/// zero elsewhere.
 #[derive(Clone, Copy, Debug)]
 pub struct Smoothed<const D: usize> {
+    /// lambda_i <= threshold: the particle enters the sums of eq. 33 and carries the force.
     pub surface: bool,
-    /// Direction of the force: eq. 26 (or eq. 25 in the divergence form).
-    pub normal: SVector<f64, D>,
-    /// Unit normal the curvature is taken of: eq. 32's direction.
+    /// sum_j W_ij V_j over the surface neighbours j: how the particle's share of the surface
+    /// delta is split among them.
+    pub reach: f64,
+    /// Unit normal the force follows: eq. 26's direction (eq. 25's in the divergence form).
+    pub direction: SVector<f64, D>,
+    /// Unit normal the curvature is taken of: eq. 32's direction (eq. 25's in the divergence
+    /// form); zero where no surface particle is in reach.
     pub curvature_normal: SVector<f64, D>,
 }
 
 impl<const D: usize> Default for Normals<D> {
     fn default() -> Self {
-        Self { normal: SVector::zeros(), min_eigenvalue: 0.0, wall: contact_angle::WallSums::default() }
+        Self { normal: SVector::zeros(), colour_gradient: SVector::zeros(), min_eigenvalue: 0.0, wall: contact_angle::WallSums::default() }
     }
 }
 
 impl<const D: usize> Default for Smoothed<D> {
     fn default() -> Self {
-        Self { surface: false, normal: SVector::zeros(), curvature_normal: SVector::zeros() }
+        Self { surface: false, reach: 0.0, direction: SVector::zeros(), curvature_normal: SVector::zeros() }
     }
 }
 
@@ -136,96 +116,77 @@ pub struct Neighbourhood<'a, const D: usize> {
     pub n_fluid: usize,
 }
 
-/// First gather: eq. 25 with L_i over liquid neighbours (as in renormalisation.rs), the surface
-/// test on B_i over all neighbours, and the wall sums of eq. 27.
+/// First gather: the colour gradient and B_i over liquid and wall neighbours, eq. 25 from
+/// them, the surface test on B_i, and the wall sums of eq. 27.
 pub fn normals<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, i: usize) -> Normals<D> {
-    let mut b_fluid = SMatrix::<f64, D, D>::zeros();
-    let mut b_walls = SMatrix::<f64, D, D>::zeros();
+    let mut b = SMatrix::<f64, D, D>::zeros();
     let mut colour_gradient = SVector::<f64, D>::zeros();
     let mut wall = contact_angle::WallSums::default();
     nb.grid.for_each_neighbour(nb.positions, &nb.positions[i], |j, x_ij, r| {
         if j == i {
             return;
         }
-        let f = nb.kernel.gradient_factor(r) * nb.volume[j];
-        let outer = (x_ij * x_ij.transpose()) * f;
-        if j < nb.n_fluid {
-            b_fluid -= outer;
-            colour_gradient += x_ij * f;
-        } else {
-            b_walls -= outer;
-            if csf.form == Form::ContactAngle {
-                wall.add(&(x_ij * f), r);
-            }
+        let grad_v = x_ij * (nb.kernel.gradient_factor(r) * nb.volume[j]);
+        b -= x_ij * grad_v.transpose();
+        colour_gradient -= grad_v;
+        if j >= nb.n_fluid && csf.form == Form::ContactAngle {
+            wall.add(&grad_v, r);
         }
     });
-    let l = linalg::inverse(&b_fluid, SINGULAR_DETERMINANT).unwrap_or_else(SMatrix::identity);
+    let l = linalg::inverse(&b, SINGULAR_DETERMINANT).unwrap_or_else(SMatrix::identity);
     // eq. 25: n_i = -L_i sum_j grad W_ij V_j
-    Normals { normal: -(l * colour_gradient), min_eigenvalue: linalg::min_eigenvalue_symmetric(&(b_fluid + b_walls)), wall }
+    Normals { normal: l * colour_gradient, colour_gradient, min_eigenvalue: linalg::min_eigenvalue_symmetric(&b), wall }
 }
 
 /// Second gather: eq. 26 over the surface neighbours, then eqs. 27-32 near a wall.
 pub fn smoothed<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, normals: &[Normals<D>], i: usize) -> Smoothed<D> {
     let is_surface = |j: usize| normals[j].min_eigenvalue <= csf.threshold;
-    if !is_surface(i) {
+    let (mut sum, mut weight) = (SVector::<f64, D>::zeros(), 0.0);
+    nb.grid.for_each_fluid_neighbour(nb.positions, &nb.positions[i], |j, _, r| {
+        if is_surface(j) {
+            let w = nb.kernel.value(r) * nb.volume[j];
+            sum += normals[j].normal * w;
+            weight += w;
+        }
+    });
+    if weight == 0.0 {
         return Smoothed::default();
     }
     let normal = match csf.form {
         Form::Divergence => normals[i].normal,
-        Form::ContactAngle => {
-            let (mut sum, mut weight) = (SVector::<f64, D>::zeros(), 0.0);
-            nb.grid.for_each_fluid_neighbour(nb.positions, &nb.positions[i], |j, _, r| {
-                if is_surface(j) {
-                    let w = nb.kernel.value(r) * nb.volume[j];
-                    sum += normals[j].normal * w;
-                    weight += w;
-                }
-            });
-            // eq. 26: n~_i = sum_j n_j W_ij V_j / sum_j W_ij V_j (the seed's n_i is n_j)
-            sum / weight
-        }
+        // eq. 26: n~_i = sum_j n_j W_ij V_j / sum_j W_ij V_j (the seed's n_i is n_j)
+        Form::ContactAngle => sum / weight,
     };
     let direction = normal.try_normalize(f64::MIN_POSITIVE).unwrap_or_else(SVector::zeros);
     let curvature_normal = match csf.form {
         Form::Divergence => direction,
         Form::ContactAngle => csf.contact_angle.prescribe(&direction, &normals[i].wall, nb.kernel.h()),
     };
-    Smoothed { surface: true, normal, curvature_normal }
+    Smoothed { surface: is_surface(i), reach: weight, direction, curvature_normal }
 }
 
-/// Third gather: eqs. 33-34 over the surface neighbours and the force of eq. 36 or 40.
-pub fn acceleration<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, smoothed: &[Smoothed<D>], i: usize) -> SVector<f64, D> {
+/// Third gather: eqs. 33-34 over the surface neighbours of a surface particle, its share of
+/// the surface delta (module doc) and the force of eq. 36 or 40; zero off the surface.
+pub fn acceleration<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, normals: &[Normals<D>], smoothed: &[Smoothed<D>], i: usize) -> SVector<f64, D> {
     let s_i = &smoothed[i];
     if !s_i.surface {
         return SVector::zeros();
     }
-    let (mut kappa, mut shepard) = (0.0, 0.0);
+    let (mut kappa, mut shepard, mut delta) = (0.0, 0.0, SVector::<f64, D>::zeros());
     nb.grid.for_each_fluid_neighbour(nb.positions, &nb.positions[i], |j, x_ij, r| {
         let s_j = &smoothed[j];
+        let w = nb.volume[j] * nb.kernel.value(r);
         if s_j.surface {
             // eq. 33: kappa_i = sum_j V_j (n^_j - n^_i) . grad W_ij
             kappa += nb.volume[j] * (s_j.curvature_normal - s_i.curvature_normal).dot(&(x_ij * nb.kernel.gradient_factor(r)));
             // eq. 34: L_i = sum_j V_j W_ij
-            shepard += nb.volume[j] * nb.kernel.value(r);
+            shepard += w;
+        }
+        if s_j.reach > 0.0 {
+            delta += normals[j].colour_gradient * (2.0 * w / s_j.reach);
         }
     });
-    // eq. 36 / eq. 40: a_i = -(sigma / rho_i) kappa*_i n_i, kappa* = kappa / L (the sign: module
-    // doc), over the integral of the discrete delta function (surface_delta)
-    s_i.normal * (-csf.sigma / nb.density[i] * kappa / shepard / csf.delta_integral)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Without the threshold every layer counts: the renormalised normal of the top layer is
-    /// sum grad W / B_zz, and the layers below add up to about 0.9 at h = 2 dx in 2D.
-    #[test]
-    fn the_flat_surface_delta_is_near_but_below_one() {
-        let dx = 1e-4;
-        let kernel = WendlandC2::<2>::new(2.0 * dx);
-        let all = surface_delta(&kernel, dx, 1.0);
-        let surface = surface_delta(&kernel, dx, 0.75);
-        assert!(all > 0.85 && all < 1.0 && surface < all, "{all} {surface}");
-    }
+    // eq. 36 / eq. 40: a_i = -(sigma / rho_i) kappa*_i n_i delta_s, kappa* = kappa / L (the sign
+    // and n_i delta_s: module doc)
+    s_i.direction * (-csf.sigma / nb.density[i] * kappa / shepard * delta.dot(&s_i.direction))
 }
