@@ -46,6 +46,13 @@ impl ContactAngle {
         (1.0 + (self.dx - y_plus) / (2.0 * h)).clamp(0.0, 1.0)
     }
 
+    /// Eq. 31's weight alpha+ and the unit wall normal out of the wall, where a wall is near.
+    pub fn wall_normal<const D: usize>(&self, wall: &WallSums<D>, h: f64) -> Option<(f64, SVector<f64, D>)> {
+        let alpha = self.blend(wall.nearest - 0.5 * self.dx, h);
+        let normal = (-wall.gradient).try_normalize(f64::MIN_POSITIVE)?;
+        (alpha > 0.0).then_some((alpha, normal))
+    }
+
     /// The unit normal for the curvature of a surface particle whose smoothed unit normal is
     /// `direction` (eqs. 28-32). Wall particles sit half a spacing behind the wall surface, so
     /// the wall distance y+ is the nearest one's distance less Delta r / 2.

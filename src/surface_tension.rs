@@ -22,7 +22,10 @@
 //! surface layers pack closer.) The force keeps eq. 36's direction, the smoothed normal.
 //!
 //! Walls are liquid to eq. 25 too: a free surface meeting a wall has then no spurious normal
-//! component into it, and the contact angle (eqs. 27-32) turns the normal from there.
+//! component into it, and the contact angle (eqs. 27-32) turns the normal from there. Within
+//! the blending distance of eq. 31 the force loses its component along the wall normal, by the
+//! weight alpha+: the wall carries that load, and pressing the contact line into a free-slip
+//! wall only squeezes the liquid out along it (a film that spreads the droplet).
 
 use crate::contact_angle::{self, ContactAngle};
 use crate::kernel::WendlandC2;
@@ -166,7 +169,8 @@ pub fn smoothed<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, normals: &[Nor
 }
 
 /// Third gather: eqs. 33-34 over the surface neighbours of a surface particle, its share of
-/// the surface delta (module doc) and the force of eq. 36 or 40; zero off the surface.
+/// the surface delta and the force of eq. 36 or 40, less its wall-normal part near a wall
+/// (module doc); zero off the surface.
 pub fn acceleration<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, normals: &[Normals<D>], smoothed: &[Smoothed<D>], i: usize) -> SVector<f64, D> {
     let s_i = &smoothed[i];
     if !s_i.surface {
@@ -188,5 +192,9 @@ pub fn acceleration<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, normals: &
     });
     // eq. 36 / eq. 40: a_i = -(sigma / rho_i) kappa*_i n_i delta_s, kappa* = kappa / L (the sign
     // and n_i delta_s: module doc)
-    s_i.direction * (-csf.sigma / nb.density[i] * kappa / shepard * delta.dot(&s_i.direction))
+    let a = s_i.direction * (-csf.sigma / nb.density[i] * kappa / shepard * delta.dot(&s_i.direction));
+    match csf.contact_angle.wall_normal(&normals[i].wall, nb.kernel.h()) {
+        Some((alpha, n_w)) if csf.form == Form::ContactAngle => a - n_w * (alpha * a.dot(&n_w)),
+        _ => a,
+    }
 }
