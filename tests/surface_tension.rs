@@ -27,7 +27,6 @@ fn check_laplace<const D: usize>(scene_name: &str, bar: f64) {
 }
 
 #[test]
-#[ignore = "not met: -5.5 % at R/20 and -8.5 % at R/40 (docs/validation.md, surface tension)"]
 fn two_d_square_droplet_relaxes_to_the_laplace_pressure() {
     check_laplace::<2>("laplace_2d", 0.05);
 }
@@ -38,7 +37,6 @@ fn three_d_cube_droplet_relaxes_to_the_laplace_pressure() {
 }
 
 #[test]
-#[ignore = "not met: -6.1 % at R/20 (docs/validation.md, surface tension)"]
 fn two_d_droplet_oscillates_at_the_mode_two_frequency() {
     let (omega, expected, zeta) = validation::droplet_oscillation(&example_scene("droplet_oscillation")).unwrap();
     eprintln!("2D droplet mode 2: omega {omega:.2} vs {expected:.2} rad/s ({:+.2} %), damping ratio {zeta:.4}", 100.0 * (omega / expected - 1.0));
@@ -59,14 +57,18 @@ fn sessile_droplet_takes_the_contact_angle_60() {
     assert!((sessile(SurfaceTensionModel::Csf, 60.0) - 60.0).abs() < 5.0);
 }
 
+/// Not met: 84.4 deg at R/20. The cap holds 88 deg for the first 25 ms, then liquid creeps out
+/// along the free-slip floor below the wall surface (the lowest particle 0.7 dx into the wall)
+/// and the base widens (docs/validation.md, surface tension).
 #[test]
-#[ignore = "not met: 67.9 deg at R/20 (docs/validation.md, surface tension)"]
+#[ignore = "not met: 84.4 deg at R/20, a film creeps out along the floor (docs/validation.md, surface tension)"]
 fn sessile_droplet_takes_the_contact_angle_90() {
     assert!((sessile(SurfaceTensionModel::Csf, 90.0) - 90.0).abs() < 5.0);
 }
 
+/// Not met: 105.9 deg at R/20 (docs/validation.md, surface tension).
 #[test]
-#[ignore = "not met: 93.2 deg at R/20 (docs/validation.md, surface tension)"]
+#[ignore = "not met: 105.9 deg at R/20 (docs/validation.md, surface tension)"]
 fn sessile_droplet_takes_the_contact_angle_120() {
     assert!((sessile(SurfaceTensionModel::Csf, 120.0) - 120.0).abs() < 5.0);
 }
@@ -75,7 +77,6 @@ fn sessile_droplet_takes_the_contact_angle_120() {
 /// surface tension meets the capillary-gravity formula, and switching it off moves it toward
 /// the gravity-only value.
 #[test]
-#[ignore = "not met: -4.2 % at L/40 (docs/validation.md, surface tension)"]
 fn capillary_gravity_sloshing_frequency() {
     let scene = example_scene("capillary_sloshing");
     let (omega, expected, zeta) = validation::free_decay::<2>(&scene).unwrap();
