@@ -4,6 +4,7 @@
 //! Co-Simulation layer around `simulation::Simulation`.
 
 pub mod boundary;
+pub mod contact_angle;
 pub mod continuity;
 pub mod eos;
 pub mod frame;
@@ -17,11 +18,13 @@ pub mod newmark;
 pub mod oscillator;
 pub mod coupling;
 pub mod frequency_response;
+pub mod pairwise_force;
 pub mod particles;
 pub mod renormalisation;
 pub mod scene;
 pub mod solver;
 pub mod stability;
+pub mod surface_tension;
 pub mod timestep;
 pub mod viscosity;
 pub mod worker_pool;
