@@ -1,9 +1,13 @@
-//! Speed against accuracy (issue 6, part 1): resolution ladders of the default tank (first-mode
+//! Speed against accuracy (issue 6, part 1): resolution ladders of the millimetre tank (first-mode
 //! frequency and damping ratio in free decay, force amplitude in surge at omega_1 / 2) and of
 //! the dam break, the sound-speed trade, and 2D against a coarse 3D tank. Prints the tables of
 //! docs/accuracy.md and writes DIR/accuracy.png (error against wall time, log-log).
 //!
-//!     cargo run --release --example accuracy_study -- [--along 25,50,100] [--dam-break 10,20,40] [--out DIR]
+//!     cargo run --release --example accuracy_study -- [--scene examples/scenes/capillary_sloshing.toml]
+//!         [--along 25,50,100] [--dam-break 10,20,40] [--out DIR]
+//!
+//! The tank's default is the millimetre water tank with surface tension (L = 11.3 mm, h = L/2,
+//! CSF, 90 degrees, free-slip walls), whose first mode is 10 Hz by capillary-gravity theory.
 
 #[path = "support/figure.rs"]
 mod figure;
@@ -16,13 +20,16 @@ use slosh::diagnostics::Diagnostics;
 use slosh::reference;
 use slosh::run::{RunOptions, run};
 use slosh::scene::{Motion, Scene};
-use slosh::validation::{dam_break_front, example_scene};
+use slosh::validation::{dam_break_front, example_scene, sigma_over_rho};
 use std::f64::consts::PI;
 use std::path::PathBuf;
 use std::time::Instant;
 
 #[derive(Parser, Debug)]
 struct Options {
+    /// the tank of the free-decay and surge ladders (its dx is replaced)
+    #[arg(long, default_value = "examples/scenes/capillary_sloshing.toml")]
+    scene: PathBuf,
     /// particles along the default tank
     #[arg(long, value_delimiter = ',', default_value = "25,50,100")]
     along: Vec<usize>,
@@ -54,9 +61,10 @@ impl Row {
 
 const G: f64 = 9.81;
 
-/// omega_1 of the scene's tank by linear theory, gravity only.
+/// omega_1 of the scene's tank by linear theory, with capillarity when a surface-tension model
+/// is on.
 fn first_mode(scene: &Scene) -> f64 {
-    reference::sloshing_frequency(1, scene.tank.length, scene.fill.height, G, 0.0)
+    reference::sloshing_frequency(1, scene.tank.length, scene.fill.height, G, sigma_over_rho(scene))
 }
 
 fn density_error(rows: &[Diagnostics]) -> f64 {
@@ -69,9 +77,9 @@ fn timed_run(scene: &Scene) -> (Vec<Diagnostics>, f64) {
     (rows, started.elapsed().as_secs_f64())
 }
 
-/// The default tank with `along` particles along it.
-fn tank(dimension: usize, along: usize) -> Scene {
-    let mut scene = Scene::default();
+/// The study's tank with `along` particles along it.
+fn tank(base: &Scene, dimension: usize, along: usize) -> Scene {
+    let mut scene = base.clone();
     scene.dimension = dimension;
     scene.numerics.dx = scene.tank.length / along as f64;
     scene
@@ -104,7 +112,7 @@ fn surge(label: String, mut scene: Scene) -> Row {
     let t: Vec<f64> = rows.iter().map(|d| d.time).collect();
     let force: Vec<f64> = rows.iter().map(|d| d.force.x).collect();
     let measured = analysis::amplitude_at(&t, &force, omega, period).unwrap_or(f64::NAN);
-    let (expected, _) = reference::surge_force_amplitude(scene.tank.length, scene.fill.height, G, rows[0].fluid_mass, amplitude, omega);
+    let (expected, _) = reference::surge_force_amplitude(scene.tank.length, scene.fill.height, G, sigma_over_rho(&scene), rows[0].fluid_mass, amplitude, omega);
     let last = rows.last().expect("a run has rows");
     Row { label, liquid_particles: last.fluid_particles, steps: last.steps, wall_time, error: measured / expected - 1.0, extra: f64::NAN, density_error: density_error(&rows) }
 }
@@ -156,18 +164,19 @@ fn print_recommendation(rows: &[Row]) {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     figure::register_system_font()?;
     let options = Options::parse();
-    let frequency: Vec<Row> = options.along.iter().map(|&n| free_decay(format!("L/{n}"), tank(2, n))).collect();
-    print_table("Default tank, 2D: first-mode frequency in free decay", "frequency error", Some("damping ratio [%]"), &frequency, true);
+    let base = Scene::from_file(&options.scene)?;
+    let frequency: Vec<Row> = options.along.iter().map(|&n| free_decay(format!("L/{n}"), tank(&base, 2, n))).collect();
+    print_table("Millimetre tank, 2D: first-mode frequency in free decay", "frequency error", Some("damping ratio [%]"), &frequency, true);
     print_recommendation(&frequency);
-    let surge_rows: Vec<Row> = options.along.iter().map(|&n| surge(format!("L/{n}"), tank(2, n))).collect();
-    print_table("Default tank, 2D: force amplitude in surge at omega_1 / 2", "force error", None, &surge_rows, true);
+    let surge_rows: Vec<Row> = options.along.iter().map(|&n| surge(format!("L/{n}"), tank(&base, 2, n))).collect();
+    print_table("Millimetre tank, 2D: force amplitude in surge at omega_1 / 2", "force error", None, &surge_rows, true);
     let dam: Vec<Row> = options.dam_break.iter().map(|&n| dam_break(n)).collect();
     print_table("Dam break: largest front deviation from Martin & Moyce, 1 <= T <= 3", "front error", None, &dam, true);
     let middle = options.along[options.along.len() / 2];
     let sound: Vec<Row> = [20.0, 10.0, 5.0]
         .iter()
         .map(|&factor| {
-            let mut scene = tank(2, middle);
+            let mut scene = tank(&base, 2, middle);
             scene.fluid.mach_factor = factor;
             let row = free_decay(format!("Mach {:.2}, L/{middle}", 1.0 / factor), scene);
             Row { extra: row.density_error, ..row }
@@ -175,7 +184,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .collect();
     print_table("Sound speed: time step against density error (free decay)", "frequency error", Some("max \\|rho/rho0 - 1\\| [%]"), &sound, false);
     let coarsest = options.along[0];
-    let dimensions = vec![free_decay(format!("2D, L/{coarsest}"), tank(2, coarsest)), free_decay(format!("3D, L/{coarsest}"), tank(3, coarsest))];
+    let dimensions = vec![free_decay(format!("2D, L/{coarsest}"), tank(&base, 2, coarsest)), free_decay(format!("3D, L/{coarsest}"), tank(&base, 3, coarsest))];
     print_table("2D against 3D (free decay)", "frequency error", Some("damping ratio [%]"), &dimensions, false);
     std::fs::create_dir_all(&options.out)?;
     plot(&options.out.join("accuracy.png"), &[(&frequency, "tank frequency", BLUE), (&surge_rows, "surge force", RGBColor(0, 150, 0)), (&dam, "dam-break front", RED)])?;

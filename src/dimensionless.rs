@@ -3,6 +3,8 @@
 //! velocity scale U the one the Mach rule sets the sound speed on.
 
 use crate::reference;
+use crate::scene::Scene;
+use crate::validation::sigma_over_rho;
 use std::f64::consts::PI;
 
 /// Above this Bond number rho g L^2 / sigma, surface tension moves the first sloshing frequency
@@ -27,6 +29,28 @@ pub struct Scales {
     pub dx: f64,
     pub smoothing_length: f64,
     pub artificial_viscosity: f64,
+}
+
+impl Scales {
+    /// The scales of a scene: sigma when a surface-tension model is on, the artificial viscosity
+    /// when its term is, the velocity the Mach rule takes, max(expected_velocity, sqrt(g h)).
+    pub fn of(scene: &Scene) -> Self {
+        let gravity = scene.gravity().norm();
+        Self {
+            length: scene.tank.length,
+            breadth: (scene.dimension == 3).then_some(scene.tank.width),
+            depth: scene.fill.height,
+            gravity,
+            density: scene.fluid.density,
+            viscosity: scene.fluid.viscosity,
+            surface_tension: sigma_over_rho(scene) * scene.fluid.density,
+            sound_speed: scene.sound_speed(),
+            velocity: scene.fluid.expected_velocity.max((gravity * scene.fill.height).sqrt()),
+            dx: scene.numerics.dx,
+            smoothing_length: scene.smoothing_length(),
+            artificial_viscosity: if scene.physics.artificial_viscosity { scene.numerics.alpha } else { 0.0 },
+        }
+    }
 }
 
 /// The groups and the estimates derived from them.
@@ -56,6 +80,10 @@ pub struct Groups {
 }
 
 impl Groups {
+    pub fn of(scene: &Scene) -> Self {
+        Self::new(&Scales::of(scene))
+    }
+
     pub fn new(s: &Scales) -> Self {
         let sigma_over_rho = s.surface_tension / s.density;
         let omega = reference::sloshing_frequency(1, s.length, s.depth, s.gravity, sigma_over_rho);
@@ -98,7 +126,7 @@ impl Groups {
                 100.0 * self.frequency_change_without_surface_tension
             ),
             format!(
-                "laminar viscosity {}: Stokes layer {:.3e} m = {:.2} particle spacings, first-mode damping ratio {:.3} % from it (negligible below {} %)",
+                "laminar viscosity {}: Stokes layer {:.3e} m = {:.2} particle spacings, first-mode damping ratio {:.3} % from it on no-slip walls (negligible below {} %)",
                 verdict(self.viscosity_matters()),
                 self.stokes_layer,
                 self.particles_across_stokes_layer,

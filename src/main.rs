@@ -94,6 +94,9 @@ fn run_command(path: &PathBuf, out: PathBuf, threads: Option<usize>, end_time: O
         scene.sound_speed(),
         if scene.fluid.sound_speed.is_none() { " (Mach rule)" } else { "" }
     );
+    for line in slosh::dimensionless::Groups::of(&scene).report(scene.fluid.viscosity) {
+        eprintln!("slosh: {line}");
+    }
     let end = scene.output.end_time;
     let bar = ProgressBar::new(1_000_000);
     bar.set_style(ProgressStyle::with_template("{bar:40} t = {msg} s  [{elapsed_precise} elapsed, ETA {eta}]").expect("valid template"));

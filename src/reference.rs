@@ -61,13 +61,14 @@ pub fn tuned_damper_frequencies(mass: f64, stiffness: f64, liquid_mass: f64, slo
 }
 
 /// Amplitude of the horizontal force under surge x = X sin(Omega t) from linear potential
-/// theory, undamped: X Omega^2 [m_liq + sum_{n odd} m_n Omega^2 / (omega_n^2 - Omega^2)].
+/// theory, undamped: X Omega^2 [m_liq + sum_{n odd} m_n Omega^2 / (omega_n^2 - Omega^2)], with
+/// the omega_n of a free contact line (whose mode shapes, and so m_n, do not depend on sigma).
 /// Returns (total, sloshing part).
-pub fn surge_force_amplitude(length: f64, depth: f64, g: f64, liquid_mass: f64, displacement: f64, omega: f64) -> (f64, f64) {
+pub fn surge_force_amplitude(length: f64, depth: f64, g: f64, sigma_over_rho: f64, liquid_mass: f64, displacement: f64, omega: f64) -> (f64, f64) {
     let sloshing: f64 = (1..400)
         .step_by(2)
         .map(|n| {
-            let w_n = sloshing_frequency(n, length, depth, g, 0.0);
+            let w_n = sloshing_frequency(n, length, depth, g, sigma_over_rho);
             liquid_mass * sloshing_mass_fraction(n, length, depth) * omega * omega / (w_n * w_n - omega * omega)
         })
         .sum();

@@ -219,7 +219,7 @@ pub fn forced_surge(scene: &Scene) -> Result<Surge, SolverError> {
     let t: Vec<f64> = rows.iter().map(|d| d.time).collect();
     let amplitude_of = |v: Vec<f64>| analysis::amplitude_at(&t, &v, omega, ramp_time).unwrap_or(f64::NAN);
     let (expected_force, expected_sloshing_force) =
-        reference::surge_force_amplitude(scene.tank.length, scene.fill.height, vertical_gravity(scene), rows[0].fluid_mass, amplitude, omega);
+        reference::surge_force_amplitude(scene.tank.length, scene.fill.height, vertical_gravity(scene), sigma_over_rho(scene), rows[0].fluid_mass, amplitude, omega);
     Ok(Surge {
         force: amplitude_of(rows.iter().map(|d| d.force.x).collect()),
         expected_force,

@@ -224,6 +224,9 @@ impl Instance {
             Err(e) => return self.error(&format!("fmi2ExitInitializationMode: {e}")),
         };
         self.debug(&format!("{} fluid and {} wall particles, c0 = {} m/s", simulation.particle_count().0, simulation.particle_count().1, simulation.sound_speed()));
+        for line in crate::dimensionless::Groups::of(scene).report(scene.fluid.viscosity) {
+            self.debug(&line);
+        }
         self.run.values.outputs = Some(simulation.diagnostics());
         self.run.simulation = Some(simulation);
         self.phase = StepComplete;
