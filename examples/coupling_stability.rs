@@ -151,7 +151,11 @@ fn run_case(options: &Options, liquid_mass: f64, ratio: f64, step: f64, (scheme_
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     figure::register_system_font()?;
     let options = Options::parse();
-    let liquid_mass = FmuTank::load(&options.fmu, &options.parameters, options.end_time)?.liquid_mass()?;
+    let mut probe = FmuTank::load(&options.fmu, &options.parameters, options.end_time)?;
+    let liquid_mass = probe.liquid_mass()?;
+    let (length, depth) = (probe.real("tank.length")?, probe.real("fill.height")?);
+    let f1 = slosh::reference::sloshing_frequency(1, length, depth, 9.81, probe.sigma_over_rho()?) / (2.0 * std::f64::consts::PI);
+    eprintln!("tank: m_liq = {liquid_mass:e} kg, first sloshing mode {f1:.3} Hz by linear theory; structures at 10 Hz");
     let schemes = [("explicit", Scheme::Explicit), ("implicit", Scheme::Implicit(Implicit::default()))];
     let mut cases = Vec::new();
     for &ratio in &options.ratios {

@@ -106,7 +106,8 @@ struct Options {
     #[arg(long)]
     from_rest: bool,
     /// free decay: also fit two damped modes (matrix pencil) and print the 2-DOF equivalent
-    /// mechanical model's frequencies (linear sloshing theory, g = 9.81 m/s^2) beside them
+    /// mechanical model's frequencies (linear sloshing theory, g = 9.81 m/s^2, with capillarity
+    /// when the FMU's surface-tension model is on) beside them
     #[arg(long)]
     two_modes: bool,
 }
@@ -261,7 +262,7 @@ fn print_free_decay(structure: &Structure, runs: &[(&str, &Run)], two_modes: Opt
             println!("| with the tank, mode {} (matrix pencil) | {:.5} | {:.5} |", k + 1, omega / (2.0 * PI), 100.0 * ratio);
         }
         let sloshing_mass = tank.liquid_mass * reference::sloshing_mass_fraction(1, tank.length, tank.depth);
-        let omega_1 = reference::sloshing_frequency(1, tank.length, tank.depth, 9.81, 0.0);
+        let omega_1 = reference::sloshing_frequency(1, tank.length, tank.depth, 9.81, tank.sigma_over_rho);
         let (lower, upper) = reference::tuned_damper_frequencies(structure.mass, structure.stiffness, tank.liquid_mass, sloshing_mass, omega_1);
         println!("| 2-DOF equivalent model (f_1 = {:.4} Hz, m_1 = {sloshing_mass:.4e} kg), modes 1 and 2 | {:.5}, {:.5} | |", omega_1 / (2.0 * PI), lower / (2.0 * PI), upper / (2.0 * PI));
     }
@@ -273,11 +274,12 @@ struct TankModel {
     liquid_mass: f64,
     length: f64,
     depth: f64,
+    sigma_over_rho: f64,
 }
 
 impl TankModel {
     fn of(tank: &mut FmuTank) -> Result<Self, CouplingError> {
-        Ok(Self { liquid_mass: tank.liquid_mass()?, length: tank.real("tank.length")?, depth: tank.real("fill.height")? })
+        Ok(Self { liquid_mass: tank.liquid_mass()?, length: tank.real("tank.length")?, depth: tank.real("fill.height")?, sigma_over_rho: tank.sigma_over_rho()? })
     }
 }
 

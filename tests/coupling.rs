@@ -108,7 +108,7 @@ fn a_tuned_tank_splits_the_resonance_as_the_two_dof_model() {
     let mut tank = FmuTank::load(&fmu, &parameters(&tank_parameters), end_time).unwrap();
     let liquid_mass = tank.liquid_mass().unwrap();
     let sloshing_mass = liquid_mass * reference::sloshing_mass_fraction(1, length, depth);
-    let omega_1 = reference::sloshing_frequency(1, length, depth, g, 0.0);
+    let omega_1 = reference::sloshing_frequency(1, length, depth, g, tank.sigma_over_rho().unwrap());
     let mu = 0.05;
     let mass = sloshing_mass / mu - liquid_mass;
     let stiffness = (mass + liquid_mass) * omega_1 * omega_1;

@@ -53,6 +53,14 @@ impl FmuTank {
         self.get_real(vr)
     }
 
+    /// sigma / rho0 when the FMU's surface-tension model is on (surface_tension.model != 0), else 0.
+    pub fn sigma_over_rho(&mut self) -> Result<f64, CouplingError> {
+        let vr = value_reference(&self.import, "surface_tension.model")?;
+        let mut model = [0];
+        self.instance.get_integer(&[vr], &mut model).map_err(|e| tank_error(format!("fmi2GetInteger: {e}")))?;
+        Ok(if model[0] == 0 { 0.0 } else { self.real("surface_tension.sigma")? / self.real("fluid.density")? })
+    }
+
     /// rho0 L W h of the tank's parameters: the liquid mass, which the lattice fill gives exactly.
     pub fn liquid_mass(&mut self) -> Result<f64, CouplingError> {
         ["fluid.density", "tank.length", "tank.width", "fill.height"].iter().try_fold(1.0, |product, name| Ok(product * self.real(name)?))
