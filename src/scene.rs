@@ -148,6 +148,9 @@ pub enum SurfaceTensionModel {
     Pairwise,
     /// CSF in divergence form (seed eq. 40).
     CsfDivergence,
+    /// CSF where surface tension matters, none where it does not: by the Bond number
+    /// rho g L^2 / sigma against `dimensionless::NEGLIGIBLE_BOND` (issue 6).
+    Auto,
 }
 
 /// Surface tension and wetting (issue 5). Nothing of it runs when `model = "none"`.
@@ -315,6 +318,18 @@ impl Scene {
     /// Gravity at time t, with the ramp of `fluid.gravity_ramp_time`.
     pub fn gravity_at(&self, t: f64) -> Vector3<f64> {
         self.gravity() * crate::motion::gravity_ramp(t, self.fluid.gravity_ramp_time)
+    }
+
+    /// The surface-tension model that runs: `auto` resolved by the Bond number of the tank.
+    pub fn surface_tension_model(&self) -> SurfaceTensionModel {
+        let st = &self.surface_tension;
+        match st.model {
+            SurfaceTensionModel::Auto => {
+                let bond = self.fluid.density * self.gravity().norm() * self.tank.length.powi(2) / st.sigma;
+                if bond < crate::dimensionless::NEGLIGIBLE_BOND { SurfaceTensionModel::Csf } else { SurfaceTensionModel::None }
+            }
+            model => model,
+        }
     }
 
     pub fn smoothing_length(&self) -> f64 {
@@ -517,6 +532,20 @@ fn available_memory_bytes() -> u64 {
 
 #[cfg(test)]
 mod tests {
+    /// `auto` takes CSF in the millimetre tank (Bond 17) and leaves it out at a metre (Bond 1.3e5).
+    #[test]
+    fn auto_surface_tension_follows_the_bond_number() {
+        let mut scene = Scene::default();
+        scene.surface_tension.model = SurfaceTensionModel::Auto;
+        scene.tank.length = 11.3e-3;
+        assert_eq!(scene.surface_tension_model(), SurfaceTensionModel::Csf);
+        scene.tank.length = 1.0;
+        assert_eq!(scene.surface_tension_model(), SurfaceTensionModel::None);
+        scene.surface_tension.sigma = 0.0;
+        scene.tank.length = 11.3e-3;
+        assert_eq!(scene.surface_tension_model(), SurfaceTensionModel::None, "no sigma, no surface tension");
+    }
+
     use super::*;
 
     fn rejected(toml: &str) -> String {

@@ -111,7 +111,7 @@ impl<const D: usize> Config<D> {
             periodic_x: scene.tank.periodic_x.then_some(scene.tank.length),
             csf: csf::<D>(scene),
             pairwise: pairwise::<D>(scene),
-            capillarity: (st.model != SurfaceTensionModel::None && st.sigma > 0.0).then_some(st.sigma / scene.fluid.density),
+            capillarity: (scene.surface_tension_model() != SurfaceTensionModel::None && st.sigma > 0.0).then_some(st.sigma / scene.fluid.density),
             reference_point: Vector3::from(scene.tank.reference_point),
         }
     }
@@ -130,7 +130,7 @@ impl<const D: usize> Config<D> {
 
 fn csf<const D: usize>(scene: &Scene) -> Option<Csf> {
     let st = &scene.surface_tension;
-    let form = match st.model {
+    let form = match scene.surface_tension_model() {
         SurfaceTensionModel::Csf => Form::ContactAngle,
         SurfaceTensionModel::CsfDivergence => Form::Divergence,
         _ => return None,
@@ -141,7 +141,7 @@ fn csf<const D: usize>(scene: &Scene) -> Option<Csf> {
 
 fn pairwise<const D: usize>(scene: &Scene) -> Option<Pairwise> {
     let st = &scene.surface_tension;
-    (st.model == SurfaceTensionModel::Pairwise)
+    (scene.surface_tension_model() == SurfaceTensionModel::Pairwise)
         .then(|| Pairwise::calibrated::<D>(st.sigma, st.contact_angle, scene.numerics.dx, 2.0 * scene.smoothing_length(), st.fluid_strength, st.wall_strength))
 }
 

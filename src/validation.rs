@@ -101,7 +101,7 @@ pub fn free_decay<const D: usize>(scene: &Scene) -> Result<(f64, f64, f64), Solv
 
 /// sigma / rho0 when a surface-tension model is on, else 0.
 pub fn sigma_over_rho(scene: &Scene) -> f64 {
-    if scene.surface_tension.model == SurfaceTensionModel::None { 0.0 } else { scene.surface_tension.sigma / scene.fluid.density }
+    if scene.surface_tension_model() == SurfaceTensionModel::None { 0.0 } else { scene.surface_tension.sigma / scene.fluid.density }
 }
 
 /// Centre of mass and equivalent radius (of the circle or sphere of the liquid's volume at rest

@@ -170,16 +170,17 @@ pub static VARIABLES: &[Variable] = &[
             set: Some(|v, x| v.scene.motion = if x == 0.0 { Motion::None } else { Motion::FreeDecay { amplitude: x } }),
         })
     },
-    parameter("surface_tension.model", 22, NO_UNIT, ZERO, Some(3.0), "surface-tension model: 0 none, 1 CSF with contact angle (seed eqs. 25-36), 2 pairwise force (eq. 39), 3 CSF in divergence form (eq. 40)", Access::Integer {
+    parameter("surface_tension.model", 22, NO_UNIT, ZERO, Some(4.0), "surface-tension model: 0 none, 1 CSF with contact angle (seed eqs. 25-36), 2 pairwise force (eq. 39), 3 CSF in divergence form (eq. 40), 4 auto (CSF below Bond 1e3, none above)", Access::Integer {
         get: |v| match v.scene.surface_tension.model {
             SurfaceTensionModel::None => 0,
             SurfaceTensionModel::Csf => 1,
             SurfaceTensionModel::Pairwise => 2,
             SurfaceTensionModel::CsfDivergence => 3,
+            SurfaceTensionModel::Auto => 4,
         },
-        // The table's min/max has been checked before a setter runs, so x is 0 to 3.
+        // The table's min/max has been checked before a setter runs, so x is 0 to 4.
         set: Some(|v, x| {
-            v.scene.surface_tension.model = [SurfaceTensionModel::None, SurfaceTensionModel::Csf, SurfaceTensionModel::Pairwise, SurfaceTensionModel::CsfDivergence][x as usize]
+            v.scene.surface_tension.model = [SurfaceTensionModel::None, SurfaceTensionModel::Csf, SurfaceTensionModel::Pairwise, SurfaceTensionModel::CsfDivergence, SurfaceTensionModel::Auto][x as usize]
         }),
     }),
     parameter("surface_tension.sigma", 23, Some("N/m"), ZERO, Some(10.0), "surface tension sigma", real!(scene.surface_tension.sigma)),
