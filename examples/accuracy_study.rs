@@ -20,7 +20,7 @@ use slosh::diagnostics::Diagnostics;
 use slosh::reference;
 use slosh::run::{RunOptions, run};
 use slosh::scene::{Motion, Scene};
-use slosh::validation::{dam_break_front, example_scene, sigma_over_rho};
+use slosh::validation::{dam_break_front, example_scene};
 use std::f64::consts::PI;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -64,7 +64,7 @@ const G: f64 = 9.81;
 /// omega_1 of the scene's tank by linear theory, with capillarity when a surface-tension model
 /// is on.
 fn first_mode(scene: &Scene) -> f64 {
-    reference::sloshing_frequency(1, scene.tank.length, scene.fill.height, G, sigma_over_rho(scene))
+    reference::sloshing_frequency(1, scene.tank.length, scene.fill.height, G, scene.sigma_over_rho())
 }
 
 fn density_error(rows: &[Diagnostics]) -> f64 {
@@ -112,7 +112,7 @@ fn surge(label: String, mut scene: Scene) -> Row {
     let t: Vec<f64> = rows.iter().map(|d| d.time).collect();
     let force: Vec<f64> = rows.iter().map(|d| d.force.x).collect();
     let measured = analysis::amplitude_at(&t, &force, omega, period).unwrap_or(f64::NAN);
-    let (expected, _) = reference::surge_force_amplitude(scene.tank.length, scene.fill.height, G, sigma_over_rho(&scene), rows[0].fluid_mass, amplitude, omega);
+    let (expected, _) = reference::surge_force_amplitude(scene.tank.length, scene.fill.height, G, scene.sigma_over_rho(), rows[0].fluid_mass, amplitude, omega);
     let last = rows.last().expect("a run has rows");
     Row { label, liquid_particles: last.fluid_particles, steps: last.steps, wall_time, error: measured / expected - 1.0, extra: f64::NAN, density_error: density_error(&rows) }
 }

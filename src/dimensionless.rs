@@ -4,7 +4,6 @@
 
 use crate::reference;
 use crate::scene::Scene;
-use crate::validation::sigma_over_rho;
 use std::f64::consts::PI;
 
 /// Above this Bond number rho g L^2 / sigma, surface tension moves the first sloshing frequency
@@ -43,7 +42,7 @@ impl Scales {
             gravity,
             density: scene.fluid.density,
             viscosity: scene.fluid.viscosity,
-            surface_tension: sigma_over_rho(scene) * scene.fluid.density,
+            surface_tension: scene.sigma_over_rho() * scene.fluid.density,
             sound_speed: scene.sound_speed(),
             velocity: scene.fluid.expected_velocity.max((gravity * scene.fill.height).sqrt()),
             dx: scene.numerics.dx,

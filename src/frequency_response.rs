@@ -6,7 +6,7 @@
 //! rest the transient is as large as the response, which suits a damper that changes it much.
 
 use crate::analysis;
-use crate::coupling::{self, CouplingError, Run, Scheme, Tank};
+use crate::coupling::{self, CouplingError, Scheme, Tank};
 use crate::oscillator::Oscillator;
 
 /// One forcing frequency of a sweep.
@@ -35,11 +35,6 @@ pub struct Sweep {
     pub start_on_steady_state: bool,
 }
 
-/// Amplitude of x at Omega over t >= t_from (`analysis::amplitude_at`).
-pub fn steady_amplitude(run: &Run, angular_frequency: f64, t_from: f64) -> Option<f64> {
-    analysis::amplitude_at(&run.times(), &run.displacements(), angular_frequency, t_from)
-}
-
 /// The response at each oscillator (one per forcing frequency, each with a harmonic forcing),
 /// with a tank from `new_tank` for each.
 pub fn sweep(oscillators: &[Oscillator], new_tank: &mut dyn FnMut() -> Result<Box<dyn Tank>, CouplingError>, settings: &Sweep) -> Result<Vec<ResponsePoint>, CouplingError> {
@@ -51,7 +46,7 @@ fn respond(oscillator: &Oscillator, tank: &mut dyn Tank, settings: &Sweep) -> Re
     let (x0, v0) = if settings.start_on_steady_state { oscillator.steady_state(0.0).unwrap_or_default() } else { (0.0, 0.0) };
     let run = coupling::run(oscillator, tank, x0, v0, settings.step, settings.end_time, settings.scheme)?;
     let amplitude = match run.stopped {
-        None => steady_amplitude(&run, angular_frequency, settings.settle_fraction * settings.end_time),
+        None => analysis::amplitude_at(&run.times(), &run.displacements(), angular_frequency, settings.settle_fraction * settings.end_time),
         Some(_) => None,
     };
     Ok(ResponsePoint { angular_frequency, amplitude, bare_amplitude, stopped: run.stopped })

@@ -332,6 +332,11 @@ impl Scene {
         }
     }
 
+    /// sigma / rho0 when a surface-tension model runs, else 0.
+    pub fn sigma_over_rho(&self) -> f64 {
+        if self.surface_tension_model() == SurfaceTensionModel::None { 0.0 } else { self.surface_tension.sigma / self.fluid.density }
+    }
+
     pub fn smoothing_length(&self) -> f64 {
         self.numerics.h_over_dx * self.numerics.dx
     }

@@ -6,7 +6,7 @@ use crate::analysis;
 use crate::diagnostics::Observer;
 use crate::reference;
 use crate::run::{output_times, prescribed};
-use crate::scene::{Motion, Scene, SurfaceTensionModel};
+use crate::scene::{Motion, Scene};
 use crate::solver::{Solver, SolverError};
 
 /// Steps a solver through the scene's output times, calling `sample` at each.
@@ -96,13 +96,9 @@ pub fn free_decay<const D: usize>(scene: &Scene) -> Result<(f64, f64, f64), Solv
     })?;
     let (t, x): (Vec<f64>, Vec<f64>) = series.into_iter().unzip();
     let (omega, zeta) = analysis::damped_frequency(&t, &x).unwrap_or((f64::NAN, f64::NAN));
-    Ok((omega, reference::sloshing_frequency(1, scene.tank.length, scene.fill.height, vertical_gravity(scene), sigma_over_rho(scene)), zeta))
+    Ok((omega, reference::sloshing_frequency(1, scene.tank.length, scene.fill.height, vertical_gravity(scene), scene.sigma_over_rho()), zeta))
 }
 
-/// sigma / rho0 when a surface-tension model is on, else 0.
-pub fn sigma_over_rho(scene: &Scene) -> f64 {
-    if scene.surface_tension_model() == SurfaceTensionModel::None { 0.0 } else { scene.surface_tension.sigma / scene.fluid.density }
-}
 
 /// Centre of mass and equivalent radius (of the circle or sphere of the liquid's volume at rest
 /// density) of a droplet.
@@ -219,7 +215,7 @@ pub fn forced_surge(scene: &Scene) -> Result<Surge, SolverError> {
     let t: Vec<f64> = rows.iter().map(|d| d.time).collect();
     let amplitude_of = |v: Vec<f64>| analysis::amplitude_at(&t, &v, omega, ramp_time).unwrap_or(f64::NAN);
     let (expected_force, expected_sloshing_force) =
-        reference::surge_force_amplitude(scene.tank.length, scene.fill.height, vertical_gravity(scene), sigma_over_rho(scene), rows[0].fluid_mass, amplitude, omega);
+        reference::surge_force_amplitude(scene.tank.length, scene.fill.height, vertical_gravity(scene), scene.sigma_over_rho(), rows[0].fluid_mass, amplitude, omega);
     Ok(Surge {
         force: amplitude_of(rows.iter().map(|d| d.force.x).collect()),
         expected_force,
