@@ -81,7 +81,9 @@ fn sessile(out: &Path) -> Result<(), Box<dyn Error>> {
         });
         eprintln!("sessile droplet at {theta} deg drawn");
     }
-    figure::draw(&out.join("surface_tension_sessile.png"), "Sessile droplets, CSF, 60 / 90 / 120 degrees, R/20, t = 40 ms", &panels)
+    let dx = example_scene("sessile_droplet").numerics.dx;
+    let title = format!("Sessile droplets, CSF, 60 / 90 / 120 degrees, dx = {:.0} um, t = 40 ms", 1e6 * dx);
+    figure::draw(&out.join("surface_tension_sessile.png"), &title, &panels)
 }
 
 fn laplace(out: &Path) -> Result<(), Box<dyn Error>> {

@@ -139,12 +139,22 @@ fn surface_tension_ladder() {
     println!("| 3D Laplace p_inside [Pa] (parasitic max \\|u\\| {:.1e} m/s) | R/8, h = 1.5 dx | {:.2} | {:.2} | {:+.2} % | {secs:.0} |", r.max_velocity, r.pressure_jump, r.expected, 100.0 * r.error());
     let ((w, w0, _), secs) = timed(|| droplet_oscillation(&example_scene("droplet_oscillation")).unwrap());
     println!("| 2D droplet mode 2, omega [rad/s] | R/20 | {w:.2} | {w0:.2} | {:+.2} % | {secs:.0} |", 100.0 * (w / w0 - 1.0));
-    for (model, theta) in [(SurfaceTensionModel::Csf, 60.0), (SurfaceTensionModel::Csf, 90.0), (SurfaceTensionModel::Csf, 120.0), (SurfaceTensionModel::Pairwise, 90.0)] {
-        let mut s = example_scene("sessile_droplet");
-        s.surface_tension.model = model;
-        s.surface_tension.contact_angle = theta;
-        let (angle, secs) = timed(|| sessile_contact_angle::<2>(&s).unwrap());
-        println!("| 2D sessile contact angle [deg], {model:?} | R/20 | {angle:.1} | {theta} | {:+.1} deg | {secs:.0} |", angle - theta);
+    let sessile = example_scene("sessile_droplet");
+    // the 2D box's area 4 a c = R^2 (theta - sin theta cos theta) gives the cap radius R
+    let area = sessile.fill.droplet.as_ref().map_or(f64::NAN, |d| 4.0 * d.semi_axes[0] * d.semi_axes[2]);
+    let csf = [60.0, 90.0, 120.0].map(|theta| (SurfaceTensionModel::Csf, theta, [5.0e-5, sessile.numerics.dx, 2.5e-5]));
+    for (model, theta, spacings) in csf.into_iter().chain([(SurfaceTensionModel::Pairwise, 90.0, [5.0e-5, sessile.numerics.dx, f64::NAN])]) {
+        for dx in spacings.into_iter().filter(|dx| dx.is_finite()) {
+            let mut s = with_dx(&sessile, dx);
+            s.surface_tension.model = model;
+            s.surface_tension.contact_angle = theta;
+            if model == SurfaceTensionModel::Pairwise {
+                s.fluid.sound_speed = None;
+            }
+            let cap_radius = (area / (theta.to_radians() - theta.to_radians().sin() * theta.to_radians().cos())).sqrt();
+            let (angle, secs) = timed(|| sessile_contact_angle::<2>(&s).map_or(f64::NAN, |a| a));
+            println!("| 2D sessile contact angle [deg], {model:?} | dx = {:.1} um, R/{:.0} | {angle:.1} | {theta} | {:+.1} deg | {secs:.0} |", 1e6 * dx, cap_radius / dx, angle - theta);
+        }
     }
     let slosh = example_scene("capillary_sloshing");
     let ((w, w0, _), secs) = timed(|| free_decay::<2>(&slosh).unwrap());

@@ -41,12 +41,19 @@ impl<const D: usize> WallSums<D> {
 
     /// Adami eq. 27: p_w = (sum p_f W + (g - a_w) . sum rho_f x_wf W) / sum W, where g - a_w is
     /// the body acceleration at the wall in the tank frame; eq. 22-23: u_w = 2 u_wall - u~_w,
-    /// with the wall at rest in the tank frame. A wall with no liquid nearby stays at p = 0.
-    pub fn finish(&self, body_acceleration: &SVector<f64, D>, eos: &Tait, slip: WallSlip) -> WallState<D> {
+    /// with the wall at rest in the tank frame; a positive p_w is lowered by `-pressure_offset`
+    /// (the pairwise force's cohesion the wall does not match, pairwise_force.rs), not below 0.
+    /// A wall with no liquid nearby stays at p = 0.
+    pub fn finish(&self, body_acceleration: &SVector<f64, D>, eos: &Tait, slip: WallSlip, pressure_offset: f64) -> WallState<D> {
         if self.weight <= 0.0 {
             return WallState { pressure: 0.0, density: eos.rho0, velocity: SVector::zeros() };
         }
-        let pressure = (self.pressure + body_acceleration.dot(&self.density_offset)) / self.weight;
+        let extrapolated = (self.pressure + body_acceleration.dot(&self.density_offset)) / self.weight;
+        // The offset (<= 0) takes back repulsion that the walls' weaker cohesion does not balance,
+        // down to zero at most: a wall pulls through the pair force alone. Walls above the free
+        // surface, where the liquid is barely compressed, pulled the contact line up and shook
+        // the capillary tank at 0.5 m/s when the offset took them below zero.
+        let pressure = if extrapolated > 0.0 { (extrapolated + pressure_offset).max(0.0) } else { extrapolated };
         let velocity = match slip {
             WallSlip::NoSlip => -self.velocity / self.weight,
             WallSlip::FreeSlip => SVector::zeros(),

@@ -15,6 +15,13 @@
 //! Bulk pressure. The force adds its virial (n / 2D) sum_j r_ij F(r_ij) to the pressure of the
 //! liquid (Tartakovsky & Panchenko 2016), cohesive, -6.4 sigma / R on the lattice at R = 4 dx; the weakly
 //! compressible liquid carries it by compressing, |P| / (rho c0^2) (`Scene::sound_speed` sizes c0 on it).
+//!
+//! Walls. The Adami walls (boundary.rs) extrapolate the liquid's pressure, which holds that
+//! compression: a wall pushed as hard as the liquid does while it pulls only with s_fw, and
+//! repelled the liquid (a sessile droplet calibrated for 90 deg stood at 126 deg and rising,
+//! lifted off the floor). The walls leave out the bulk pressure of s_ff - s_fw, down to zero
+//! at most (a wall pulls through s_fw alone): a wall of s_fw = s_ff is the liquid continued
+//! (theta = 0), one of s_fw = 0 pushes with the liquid's mechanical pressure alone.
 
 use nalgebra::SVector;
 use std::f64::consts::PI;
@@ -80,7 +87,18 @@ impl Pairwise {
     /// The virial pressure (n / 2D) sum_j r_ij F(r_ij) the force adds to the liquid on the
     /// lattice of spacing dx, negative (cohesive).
     pub fn bulk_pressure<const D: usize>(&self, dx: f64) -> f64 {
-        self.fluid * over_lattice::<D>(dx, self.range, |r, _| r * profile(r, self.range)) / (2.0 * D as f64 * dx.powi(D as i32))
+        self.virial::<D>(self.fluid, dx)
+    }
+
+    /// What the walls' extrapolated pressure must leave out (module doc): the bulk pressure of
+    /// the strength s_ff - s_fw by which the walls cohere less than the liquid.
+    pub fn wall_pressure_offset<const D: usize>(&self, dx: f64) -> f64 {
+        self.virial::<D>(self.fluid - self.wall, dx)
+    }
+
+    /// (n / 2D) sum_j r_ij F(r_ij) on the lattice of spacing dx for strength s.
+    fn virial<const D: usize>(&self, strength: f64, dx: f64) -> f64 {
+        strength * over_lattice::<D>(dx, self.range, |r, _| r * profile(r, self.range)) / (2.0 * D as f64 * dx.powi(D as i32))
     }
 
     /// eq. 39 over m_i: the acceleration of particle i of mass m_i from neighbour j.

@@ -70,6 +70,9 @@ pub struct Config<const D: usize> {
     pub csf: Option<Csf>,
     /// The pairwise force (eq. 39); None when off.
     pub pairwise: Option<Pairwise>,
+    /// Lowers the walls' positive extrapolated pressure, not below 0: the pairwise force's
+    /// cohesion the walls do not match (pairwise_force.rs, walls); 0 without it.
+    pub wall_pressure_offset: f64,
     /// sigma / rho0 of the surface-tension model that is on, for the capillary step limit.
     pub capillarity: Option<f64>,
     pub reference_point: Vector3<f64>,
@@ -111,6 +114,7 @@ impl<const D: usize> Config<D> {
             periodic_x: scene.tank.periodic_x.then_some(scene.tank.length),
             csf: csf::<D>(scene),
             pairwise: scene.pairwise_force::<D>(),
+            wall_pressure_offset: scene.pairwise_force::<D>().map_or(0.0, |p| p.wall_pressure_offset::<D>(n.dx)),
             capillarity: Some(scene.sigma_over_rho()).filter(|&s| s > 0.0),
             reference_point: Vector3::from(scene.tank.reference_point),
         }
@@ -579,7 +583,7 @@ fn extrapolate_walls<const D: usize>(config: &Config<D>, frame: &TankFrame<D>, p
             grid.for_each_fluid_neighbour(&pr.position, x_w, |f, x_wf, r| {
                 sums.add(kernel.value(r), pr.pressure[f], pr.density[f], &x_wf, &velocities[f]);
             });
-            sums.finish(&frame.body_acceleration(x_w, &SVector::zeros()), &config.eos, config.wall_slip)
+            sums.finish(&frame.body_acceleration(x_w, &SVector::zeros()), &config.eos, config.wall_slip, config.wall_pressure_offset)
         })
         .collect_into_vec(&mut scratch.walls);
     for (k, wall) in scratch.walls.iter().enumerate() {

@@ -47,6 +47,10 @@ fn sessile(model: SurfaceTensionModel, theta: f64) -> f64 {
     let mut scene = example_scene("sessile_droplet");
     scene.surface_tension.model = model;
     scene.surface_tension.contact_angle = theta;
+    if model == SurfaceTensionModel::Pairwise {
+        // its cohesion needs a faster sound speed than the CSF's c0 (Scene::sound_speed)
+        scene.fluid.sound_speed = None;
+    }
     let angle = validation::sessile_contact_angle::<2>(&scene).unwrap();
     eprintln!("2D sessile droplet, {model:?}: contact angle {angle:.1} deg for {theta} deg");
     angle
@@ -57,27 +61,20 @@ fn sessile_droplet_takes_the_contact_angle_60() {
     assert!((sessile(SurfaceTensionModel::Csf, 60.0) - 60.0).abs() < 5.0);
 }
 
-/// Not met: 83.9 deg at R/20. Non-surface particles beside the contact line are pushed out by
-/// the pressure without a surface force and slide out under it along the free-slip floor
-/// (docs/validation.md, surface tension).
 #[test]
-#[ignore = "not met: 83.9 deg at R/20, a film creeps out along the floor (docs/validation.md, surface tension)"]
 fn sessile_droplet_takes_the_contact_angle_90() {
     assert!((sessile(SurfaceTensionModel::Csf, 90.0) - 90.0).abs() < 5.0);
 }
 
-/// Not met: 107.0 deg at R/20 (docs/validation.md, surface tension).
 #[test]
-#[ignore = "not met: 107.0 deg at R/20 (docs/validation.md, surface tension)"]
 fn sessile_droplet_takes_the_contact_angle_120() {
     assert!((sessile(SurfaceTensionModel::Csf, 120.0) - 120.0).abs() < 5.0);
 }
 
 /// The pairwise model's wall strength s_fw = s_ff (1 + cos theta) / 2 (Young-Dupre on the
-/// lattice, src/pairwise_force.rs) against the angle it is calibrated for. Not met: the run
-/// is unstable within 0.05 ms (a density past +20 %), as in the millimetre tank.
+/// lattice, src/pairwise_force.rs) against the angle it is calibrated for, at the sound speed
+/// the scene rule gives its cohesion.
 #[test]
-#[ignore = "not met: unstable within 0.05 ms, density +22 % (docs/validation.md, surface tension)"]
 fn pairwise_sessile_droplet_takes_its_calibrated_angle_90() {
     assert!((sessile(SurfaceTensionModel::Pairwise, 90.0) - 90.0).abs() < 5.0);
 }
