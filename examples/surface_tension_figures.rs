@@ -50,7 +50,7 @@ fn settled<const D: usize>(scene: &Scene) -> Result<Solver<D>, Box<dyn Error>> {
 /// The 2D circular cap of contact angle theta and area `area` on the floor, centred at x_c:
 /// R^2 (theta - sin theta cos theta) = A (shared/reference/analytic.md).
 fn cap_outline(theta: f64, area: f64, x_c: f64) -> Vec<(f64, f64)> {
-    let radius = (area / (theta - theta.sin() * theta.cos())).sqrt();
+    let radius = reference::circular_cap_radius(theta, area);
     (0..=100).map(|k| -theta + 2.0 * theta * k as f64 / 100.0).map(|phi| (x_c + radius * phi.sin(), radius * (phi.cos() - theta.cos()))).collect()
 }
 

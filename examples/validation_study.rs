@@ -6,6 +6,7 @@
 //! CASE is one of hydrostatic, dam_break, sloshing, surge, poiseuille, hydrostatic_3d_fine,
 //! surface_tension, surface_tension_cost; without it all run (about an hour and a half on 2 cores).
 
+use slosh::reference;
 use slosh::run::prescribed;
 use slosh::scene::{Motion, Scene, SurfaceTensionModel};
 use slosh::solver::Solver;
@@ -142,17 +143,17 @@ fn surface_tension_ladder() {
     let sessile = example_scene("sessile_droplet");
     // the 2D box's area 4 a c = R^2 (theta - sin theta cos theta) gives the cap radius R
     let area = sessile.fill.droplet.as_ref().map_or(f64::NAN, |d| 4.0 * d.semi_axes[0] * d.semi_axes[2]);
-    let csf = [60.0, 90.0, 120.0].map(|theta| (SurfaceTensionModel::Csf, theta, [5.0e-5, sessile.numerics.dx, 2.5e-5]));
-    for (model, theta, spacings) in csf.into_iter().chain([(SurfaceTensionModel::Pairwise, 90.0, [5.0e-5, sessile.numerics.dx, f64::NAN])]) {
-        for dx in spacings.into_iter().filter(|dx| dx.is_finite()) {
+    let csf = [60.0, 90.0, 120.0].map(|theta| (SurfaceTensionModel::Csf, theta, vec![5.0e-5, sessile.numerics.dx, 2.5e-5]));
+    for (model, theta, spacings) in csf.into_iter().chain([(SurfaceTensionModel::Pairwise, 90.0, vec![5.0e-5, sessile.numerics.dx])]) {
+        for dx in spacings {
             let mut s = with_dx(&sessile, dx);
             s.surface_tension.model = model;
             s.surface_tension.contact_angle = theta;
             if model == SurfaceTensionModel::Pairwise {
                 s.fluid.sound_speed = None;
             }
-            let cap_radius = (area / (theta.to_radians() - theta.to_radians().sin() * theta.to_radians().cos())).sqrt();
-            let (angle, secs) = timed(|| sessile_contact_angle::<2>(&s).map_or(f64::NAN, |a| a));
+            let cap_radius = reference::circular_cap_radius(theta.to_radians(), area);
+            let (angle, secs) = timed(|| sessile_contact_angle::<2>(&s).unwrap_or(f64::NAN));
             println!("| 2D sessile contact angle [deg], {model:?} | dx = {:.1} um, R/{:.0} | {angle:.1} | {theta} | {:+.1} deg | {secs:.0} |", 1e6 * dx, cap_radius / dx, angle - theta);
         }
     }

@@ -52,7 +52,7 @@ impl<const D: usize> WallSums<D> {
         // The offset (<= 0) takes back repulsion that the walls' weaker cohesion does not balance,
         // down to zero at most: a wall pulls through the pair force alone. Walls above the free
         // surface, where the liquid is barely compressed, pulled the contact line up and shook
-        // the capillary tank at 0.5 m/s when the offset took them below zero.
+        // the capillary tank at 0.2-0.8 m/s when the offset took them below zero.
         let pressure = if extrapolated > 0.0 { (extrapolated + pressure_offset).max(0.0) } else { extrapolated };
         let velocity = match slip {
             WallSlip::NoSlip => -self.velocity / self.weight,

@@ -16,6 +16,12 @@ pub fn droplet_frequency_2d(n: usize, sigma: f64, rho: f64, radius: f64) -> f64 
     ((n.powi(3) - n) * sigma / (rho * radius.powi(3))).sqrt()
 }
 
+/// The radius of a circular cap (2D) of area A and contact angle theta through the liquid:
+/// A = R^2 (theta - sin theta cos theta).
+pub fn circular_cap_radius(theta: f64, area: f64) -> f64 {
+    (area / (theta - theta.sin() * theta.cos())).sqrt()
+}
+
 /// Z^D / V of a circular cap (2D, area A = R^2 (theta - sin theta cos theta)) or a spherical
 /// cap (3D, V = pi/3 R^3 (2 + cos theta)(1 - cos theta)^2) of contact angle theta through the
 /// liquid, Z the height of its centroid above the base: 4 R sin^3 theta / (3 (2 theta - sin

@@ -70,9 +70,6 @@ pub struct Config<const D: usize> {
     pub csf: Option<Csf>,
     /// The pairwise force (eq. 39); None when off.
     pub pairwise: Option<Pairwise>,
-    /// Lowers the walls' positive extrapolated pressure, not below 0: the pairwise force's
-    /// cohesion the walls do not match (pairwise_force.rs, walls); 0 without it.
-    pub wall_pressure_offset: f64,
     /// sigma / rho0 of the surface-tension model that is on, for the capillary step limit.
     pub capillarity: Option<f64>,
     pub reference_point: Vector3<f64>,
@@ -114,7 +111,6 @@ impl<const D: usize> Config<D> {
             periodic_x: scene.tank.periodic_x.then_some(scene.tank.length),
             csf: csf::<D>(scene),
             pairwise: scene.pairwise_force::<D>(),
-            wall_pressure_offset: scene.pairwise_force::<D>().map_or(0.0, |p| p.wall_pressure_offset::<D>(n.dx)),
             capillarity: Some(scene.sigma_over_rho()).filter(|&s| s > 0.0),
             reference_point: Vector3::from(scene.tank.reference_point),
         }
@@ -574,6 +570,8 @@ fn evaluate<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &
 fn extrapolate_walls<const D: usize>(config: &Config<D>, frame: &TankFrame<D>, p: &mut Particles<D>, scratch: &mut Scratch<D>) {
     let nf = p.n_fluid;
     let (kernel, grid, velocities) = (&config.kernel, &scratch.grid, &scratch.velocities);
+    // the pairwise force's cohesion the walls do not match (pairwise_force.rs, walls)
+    let pressure_offset = config.pairwise.map_or(0.0, |pairwise| pairwise.wall_pressure_offset::<D>(config.dx));
     let pr: &Particles<D> = p;
     (nf..pr.len())
         .into_par_iter()
@@ -583,7 +581,7 @@ fn extrapolate_walls<const D: usize>(config: &Config<D>, frame: &TankFrame<D>, p
             grid.for_each_fluid_neighbour(&pr.position, x_w, |f, x_wf, r| {
                 sums.add(kernel.value(r), pr.pressure[f], pr.density[f], &x_wf, &velocities[f]);
             });
-            sums.finish(&frame.body_acceleration(x_w, &SVector::zeros()), &config.eos, config.wall_slip, config.wall_pressure_offset)
+            sums.finish(&frame.body_acceleration(x_w, &SVector::zeros()), &config.eos, config.wall_slip, pressure_offset)
         })
         .collect_into_vec(&mut scratch.walls);
     for (k, wall) in scratch.walls.iter().enumerate() {
