@@ -15,17 +15,15 @@
 
 #[path = "support/figure.rs"]
 mod figure;
-#[path = "../tests/support/fmu_tank.rs"]
-mod fmu_tank;
 #[path = "support/options.rs"]
 mod options;
 
 use clap::Parser;
 use figure::{Curve, Panel};
-use fmu_tank::FmuTank;
 use plotters::style::RGBColor;
-use slosh::coupling::{self, CouplingError, Implicit, Run, Scheme, Tank};
-use slosh::oscillator::{Forcing, Oscillator, Structure};
+use slosh::cosim::coupling::{self, CoupledTank, CouplingError, Implicit, Run, Scheme};
+use slosh::cosim::fmu_tank::{self, FmuTank};
+use slosh::cosim::oscillator::{Forcing, Oscillator, Structure};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -106,13 +104,16 @@ struct Guarded {
     limit: f64,
 }
 
-impl Tank for Guarded {
+impl CoupledTank for Guarded {
     fn output_names(&self) -> Vec<String> {
         self.tank.output_names()
     }
     fn set_acceleration(&mut self, acceleration: f64) -> Result<(), CouplingError> {
         if acceleration.abs() > self.limit {
-            return Err(CouplingError::Tank(format!("diverged: tank acceleration {acceleration:e} m/s^2, beyond {:e}", self.limit)));
+            return Err(CouplingError::Tank(format!(
+                "diverged: tank acceleration {acceleration:e} m/s^2, beyond {:e}",
+                self.limit
+            )));
         }
         self.tank.set_acceleration(acceleration)
     }
@@ -136,16 +137,35 @@ impl Tank for Guarded {
 /// Accelerations above this many times the structure's initial omega^2 x0 end a case as diverged.
 const DIVERGED_ACCELERATION: f64 = 1e3;
 
-fn run_case(options: &Options, liquid_mass: f64, ratio: f64, step: f64, (scheme_name, scheme): (&'static str, Scheme)) -> Result<Case, Box<dyn std::error::Error>> {
+fn run_case(
+    options: &Options,
+    liquid_mass: f64,
+    ratio: f64,
+    step: f64,
+    (scheme_name, scheme): (&'static str, Scheme),
+) -> Result<Case, Box<dyn std::error::Error>> {
     let mass = liquid_mass / ratio;
     let omega = 2.0 * std::f64::consts::PI * 10.0;
-    let oscillator = Oscillator::new(Structure::from_damping_ratio(mass, mass * omega * omega, 0.0, 0.0), Forcing::None);
-    let mut tank = Guarded { tank: FmuTank::load(&options.fmu, &options.parameters, options.end_time)?, limit: DIVERGED_ACCELERATION * omega * omega * options.x0 };
+    let oscillator =
+        Oscillator::new(Structure::from_damping_ratio(mass, mass * omega * omega, 0.0, 0.0), Forcing::None);
+    let mut tank = Guarded {
+        tank: FmuTank::load(&options.fmu, &options.parameters, options.end_time)?,
+        limit: DIVERGED_ACCELERATION * omega * omega * options.x0,
+    };
     let run = coupling::run(&oscillator, &mut tank, options.x0, 0.0, step, options.end_time, scheme)?;
     let (outcome, largest) = Outcome::of(&run, options.x0);
     let dt = fmu_tank::RECORDED_OUTPUTS.iter().position(|name| *name == "solver.dt").expect("solver.dt is recorded");
     let sph_step = run.samples.iter().fold(0.0, |m: f64, s| m.max(s.outputs[dt]));
-    Ok(Case { ratio, step, scheme: scheme_name, outcome, largest, reached: run.samples.last().map_or(0.0, |s| s.t), sph_step, iterations: run.mean_iterations() })
+    Ok(Case {
+        ratio,
+        step,
+        scheme: scheme_name,
+        outcome,
+        largest,
+        reached: run.samples.last().map_or(0.0, |s| s.t),
+        sph_step,
+        iterations: run.mean_iterations(),
+    })
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -154,7 +174,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut probe = FmuTank::load(&options.fmu, &options.parameters, options.end_time)?;
     let liquid_mass = probe.liquid_mass()?;
     let (length, depth) = (probe.real("tank.length")?, probe.real("fill.height")?);
-    let f1 = slosh::reference::sloshing_frequency(1, length, depth, 9.81, probe.sigma_over_rho()?) / (2.0 * std::f64::consts::PI);
+    let f1 = slosh::studies::reference::sloshing_frequency(1, length, depth, 9.81, probe.sigma_over_rho()?)
+        / (2.0 * std::f64::consts::PI);
     eprintln!("tank: m_liq = {liquid_mass:e} kg, first sloshing mode {f1:.3} Hz by linear theory; structures at 10 Hz");
     let schemes = [("explicit", Scheme::Explicit), ("implicit", Scheme::Implicit(Implicit::default()))];
     let mut cases = Vec::new();
@@ -162,34 +183,65 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         for &step in &options.steps {
             for scheme in schemes {
                 let case = run_case(&options, liquid_mass, ratio, step, scheme)?;
-                eprintln!("m_liq/M = {ratio}, h = {step} s, {}: {} (max |x| / x0 = {:.4}, t = {} s)", case.scheme, case.outcome.name(), case.largest, case.reached);
+                eprintln!(
+                    "m_liq/M = {ratio}, h = {step} s, {}: {} (max |x| / x0 = {:.4}, t = {} s)",
+                    case.scheme,
+                    case.outcome.name(),
+                    case.largest,
+                    case.reached
+                );
                 cases.push(case);
             }
         }
     }
     std::fs::create_dir_all(&options.out)?;
     let mut csv = std::io::BufWriter::new(std::fs::File::create(options.out.join("stability.csv"))?);
-    writeln!(csv, "mass_ratio,communication_step_s,scheme,outcome,max_abs_x_over_x0,time_reached_s,largest_sph_step_s,mean_iterations")?;
+    writeln!(
+        csv,
+        "mass_ratio,communication_step_s,scheme,outcome,max_abs_x_over_x0,time_reached_s,largest_sph_step_s,mean_iterations"
+    )?;
     for c in &cases {
-        writeln!(csv, "{},{},{},{},{:e},{},{:e},{}", c.ratio, c.step, c.scheme, c.outcome.name(), c.largest, c.reached, c.sph_step, c.iterations)?;
+        writeln!(
+            csv,
+            "{},{},{},{},{:e},{},{:e},{}",
+            c.ratio,
+            c.step,
+            c.scheme,
+            c.outcome.name(),
+            c.largest,
+            c.reached,
+            c.sph_step,
+            c.iterations
+        )?;
     }
     csv.flush()?;
     print_table(&options, &cases);
     plot(&options, &cases)?;
-    println!("wrote {} and {}", options.out.join("stability.csv").display(), options.out.join("stability.png").display());
+    println!(
+        "wrote {} and {}",
+        options.out.join("stability.csv").display(),
+        options.out.join("stability.png").display()
+    );
     Ok(())
 }
 
 /// One row per mass ratio, one column per step; each cell the explicit / implicit outcome.
 fn print_table(options: &Options, cases: &[Case]) {
     let cell = |ratio: f64, step: f64, scheme: &str| {
-        cases.iter().find(|c| c.ratio == ratio && c.step == step && c.scheme == scheme).map_or("-".to_string(), |c| format!("{} {:.3}", c.outcome.name(), c.largest))
+        cases
+            .iter()
+            .find(|c| c.ratio == ratio && c.step == step && c.scheme == scheme)
+            .map_or("-".to_string(), |c| format!("{} {:.3}", c.outcome.name(), c.largest))
     };
     let header: Vec<String> = options.steps.iter().map(|h| format!("h = {} ms", 1e3 * h)).collect();
     println!("| m_liq / M | {} |", header.join(" | "));
     println!("|{}", " --- |".repeat(header.len() + 1));
     for &ratio in &options.ratios {
-        let cells: Vec<String> = options.steps.iter().map(|&h| format!("E: {}<br>I: {}", cell(ratio, h, "explicit"), cell(ratio, h, "implicit"))).collect();
+        let cells: Vec<String> = options
+            .steps
+            .iter()
+            .map(|&h| format!("E: {}<br>I: {}", cell(ratio, h, "explicit"), cell(ratio, h, "implicit")))
+            .collect();
         println!("| {ratio} | {} |", cells.join(" | "));
     }
 }
@@ -203,7 +255,11 @@ fn plot(options: &Options, cases: &[Case]) -> Result<(), Box<dyn std::error::Err
         curves: [Outcome::Bounded, Outcome::Grew, Outcome::Diverged]
             .into_iter()
             .map(|outcome| Curve {
-                points: cases.iter().filter(|c| c.scheme == scheme && c.outcome == outcome).map(|c| (c.step.log10(), c.ratio.log10())).collect(),
+                points: cases
+                    .iter()
+                    .filter(|c| c.scheme == scheme && c.outcome == outcome)
+                    .map(|c| (c.step.log10(), c.ratio.log10()))
+                    .collect(),
                 colour: outcome.colour(),
                 label: outcome.name(),
                 markers: true,
@@ -212,5 +268,12 @@ fn plot(options: &Options, cases: &[Case]) -> Result<(), Box<dyn std::error::Err
             .collect(),
     };
     let title = "Coupled free decay: explicit (top) and implicit (bottom) coupling";
-    figure::draw(&options.out.join("stability.png"), title, &[panel("explicit", "log10 communication step [s], explicit"), panel("implicit", "log10 communication step [s], implicit")])
+    figure::draw(
+        &options.out.join("stability.png"),
+        title,
+        &[
+            panel("explicit", "log10 communication step [s], explicit"),
+            panel("implicit", "log10 communication step [s], implicit"),
+        ],
+    )
 }

@@ -1,5 +1,5 @@
 //! The reference importer of issue 4: an FMI 2.0 master that mounts a packaged SloshingTank.fmu
-//! on the single-degree-of-freedom structure of `slosh::oscillator` and couples the two.
+//! on the single-degree-of-freedom structure of `slosh::cosim::oscillator` and couples the two.
 //!
 //!     cargo build --release && target/release/slosh fmu --out target/fmu/SloshingTank.fmu
 //!     cargo run --release --example oscillator -- [--fmu PATH] [--param NAME=VALUE ...]
@@ -22,19 +22,18 @@
 
 #[path = "support/figure.rs"]
 mod figure;
-#[path = "../tests/support/fmu_tank.rs"]
-mod fmu_tank;
 #[path = "support/options.rs"]
 mod options;
 
 use clap::{Parser, ValueEnum};
 use figure::{Curve, Panel};
-use fmu_tank::FmuTank;
 use plotters::style::{BLACK, BLUE, RED, RGBColor};
-use slosh::coupling::{self, CouplingError, Implicit, NoTank, Run, Scheme, Tank};
-use slosh::frequency_response::{self, ResponsePoint, Sweep};
-use slosh::oscillator::{Forcing, Oscillator, Structure};
-use slosh::{analysis, reference};
+use slosh::cosim::analysis;
+use slosh::cosim::coupling::{self, CoupledTank, CouplingError, Implicit, NoTank, Run, Scheme};
+use slosh::cosim::fmu_tank::{self, FmuTank};
+use slosh::cosim::frequency_response::{self, ResponsePoint, Sweep};
+use slosh::cosim::oscillator::{Forcing, Oscillator, Structure};
+use slosh::studies::reference;
 use std::f64::consts::PI;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -129,7 +128,12 @@ fn parse_sweep(text: &str) -> Result<(f64, f64, usize), String> {
 impl Options {
     fn structure(&self) -> Structure {
         let seed = Structure::seed();
-        Structure::from_damping_ratio(self.mass.unwrap_or(seed.mass), self.stiffness.unwrap_or(seed.stiffness), self.damping_ratio.unwrap_or(seed.damping_ratio()), self.c2)
+        Structure::from_damping_ratio(
+            self.mass.unwrap_or(seed.mass),
+            self.stiffness.unwrap_or(seed.stiffness),
+            self.damping_ratio.unwrap_or(seed.damping_ratio()),
+            self.c2,
+        )
     }
 
     fn forcing(&self) -> Forcing {
@@ -148,7 +152,11 @@ impl Options {
     fn scheme(&self) -> Scheme {
         match self.scheme {
             CouplingScheme::Explicit => Scheme::Explicit,
-            CouplingScheme::Implicit => Scheme::Implicit(Implicit { relative_tolerance: self.tolerance, max_iterations: self.max_iterations, ..Implicit::default() }),
+            CouplingScheme::Implicit => Scheme::Implicit(Implicit {
+                relative_tolerance: self.tolerance,
+                max_iterations: self.max_iterations,
+                ..Implicit::default()
+            }),
         }
     }
 }
@@ -172,21 +180,47 @@ fn curve<'a>(run: &Run, value: impl Fn(&coupling::Sample) -> f64, colour: RGBCol
 /// Displacement with (and, when given, without) the liquid, top, and the interface force,
 /// bottom, against time.
 fn plot_run(path: &Path, title: &str, coupled: &Run, bare: Option<&Run>) -> Result<(), Box<dyn std::error::Error>> {
-    let mut displacement: Vec<Curve> = bare.map(|run| curve(run, |s| 1e3 * s.state.x, GREY, "bare structure")).into_iter().collect();
+    let mut displacement: Vec<Curve> =
+        bare.map(|run| curve(run, |s| 1e3 * s.state.x, GREY, "bare structure")).into_iter().collect();
     displacement.push(curve(coupled, |s| 1e3 * s.state.x, BLUE, "with the tank"));
     let force = vec![curve(coupled, |s| 1e3 * s.force, RED, "")];
-    figure::draw(path, title, &[Panel { x_label: "t [s]", y_label: "x [mm]", curves: displacement }, Panel { x_label: "t [s]", y_label: "F_sph [mN]", curves: force }])
+    figure::draw(
+        path,
+        title,
+        &[
+            Panel { x_label: "t [s]", y_label: "x [mm]", curves: displacement },
+            Panel { x_label: "t [s]", y_label: "F_sph [mN]", curves: force },
+        ],
+    )
 }
 
 /// Amplitude against frequency: the coupled runs' points beside the analytic curves of the bare
 /// structure and of the structure with the liquid frozen (its mass added to M).
-fn plot_sweep(path: &Path, title: &str, points: &[ResponsePoint], bare: &[(f64, f64)], frozen: &[(f64, f64)]) -> Result<(), Box<dyn std::error::Error>> {
+fn plot_sweep(
+    path: &Path,
+    title: &str,
+    points: &[ResponsePoint],
+    bare: &[(f64, f64)],
+    frozen: &[(f64, f64)],
+) -> Result<(), Box<dyn std::error::Error>> {
     let hz = |omega: f64| omega / (2.0 * PI);
     let coupled = points.iter().filter_map(|p| Some((hz(p.angular_frequency), 1e3 * p.amplitude?))).collect();
     let millimetres = |curve: &[(f64, f64)]| curve.iter().map(|&(f, x)| (f, 1e3 * x)).collect();
     let curves = vec![
-        Curve { points: millimetres(bare), colour: GREY, label: "bare structure (analytic)", lines: true, markers: false },
-        Curve { points: millimetres(frozen), colour: BLACK, label: "liquid frozen, M + m_liq (analytic)", lines: true, markers: false },
+        Curve {
+            points: millimetres(bare),
+            colour: GREY,
+            label: "bare structure (analytic)",
+            lines: true,
+            markers: false,
+        },
+        Curve {
+            points: millimetres(frozen),
+            colour: BLACK,
+            label: "liquid frozen, M + m_liq (analytic)",
+            lines: true,
+            markers: false,
+        },
         Curve { points: coupled, colour: BLUE, label: "with the tank (SPH)", lines: true, markers: true },
     ];
     figure::draw(path, title, &[Panel { x_label: "forcing frequency [Hz]", y_label: "amplitude of x [mm]", curves }])
@@ -211,16 +245,32 @@ fn run_sweep(options: &Options, (start, end, count): (f64, f64, usize)) -> Resul
     let frequency = |k: usize, n: usize| {
         if n > 1 { start + (end - start) * k as f64 / (n - 1) as f64 } else { start }
     };
-    let oscillators: Vec<Oscillator> = (0..count).map(|k| Oscillator::new(options.structure(), options.forcing_at(frequency(k, count)))).collect();
-    let mut new_tank = || -> Result<Box<dyn Tank>, CouplingError> { Ok(Box::new(FmuTank::load(&options.fmu, &options.parameters, options.end_time)?)) };
-    let settings = Sweep { step: options.step, end_time: options.end_time, settle_fraction: 0.5, scheme: options.scheme(), start_on_steady_state: !options.from_rest };
+    let oscillators: Vec<Oscillator> =
+        (0..count).map(|k| Oscillator::new(options.structure(), options.forcing_at(frequency(k, count)))).collect();
+    let mut new_tank = || -> Result<Box<dyn CoupledTank>, CouplingError> {
+        Ok(Box::new(FmuTank::load(&options.fmu, &options.parameters, options.end_time)?))
+    };
+    let settings = Sweep {
+        step: options.step,
+        end_time: options.end_time,
+        settle_fraction: 0.5,
+        scheme: options.scheme(),
+        start_on_steady_state: !options.from_rest,
+    };
     let started = std::time::Instant::now();
     let points = frequency_response::sweep(&oscillators, &mut new_tank, &settings)?;
-    println!("sweep: {count} frequencies, {} s each, in {:.1} s wall time", options.end_time, started.elapsed().as_secs_f64());
+    println!(
+        "sweep: {count} frequencies, {} s each, in {:.1} s wall time",
+        options.end_time,
+        started.elapsed().as_secs_f64()
+    );
     println!("| f [Hz] | amplitude with the tank [mm] | bare, analytic [mm] |");
     println!("| --- | --- | --- |");
     for p in &points {
-        let amplitude = p.amplitude.map_or_else(|| format!("stopped: {}", p.stopped.as_ref().map_or(String::new(), |e| e.to_string())), |a| format!("{:.5}", 1e3 * a));
+        let amplitude = p.amplitude.map_or_else(
+            || format!("stopped: {}", p.stopped.as_ref().map_or(String::new(), |e| e.to_string())),
+            |a| format!("{:.5}", 1e3 * a),
+        );
         println!("| {:.4} | {amplitude} | {:.5} |", p.angular_frequency / (2.0 * PI), 1e3 * p.bare_amplitude);
     }
     let liquid_mass = FmuTank::load(&options.fmu, &options.parameters, options.end_time)?.liquid_mass()?;
@@ -230,13 +280,21 @@ fn run_sweep(options: &Options, (start, end, count): (f64, f64, usize)) -> Resul
         (0..dense)
             .filter_map(|k| {
                 let f = frequency(k, dense);
-                Oscillator::new(structure, options.forcing_at(f)).steady_response().map(|(_, amplitude, _)| (f, amplitude))
+                Oscillator::new(structure, options.forcing_at(f))
+                    .steady_response()
+                    .map(|(_, amplitude, _)| (f, amplitude))
             })
             .collect()
     };
     std::fs::create_dir_all(&options.out)?;
     write_sweep_csv(&options.out.join("sweep.csv"), &points)?;
-    plot_sweep(&options.out.join("sweep.png"), "Frequency response of the structure carrying SloshingTank.fmu", &points, &analytic(options.structure()), &analytic(frozen))?;
+    plot_sweep(
+        &options.out.join("sweep.png"),
+        "Frequency response of the structure carrying SloshingTank.fmu",
+        &points,
+        &analytic(options.structure()),
+        &analytic(frozen),
+    )?;
     println!("wrote {} and {}", options.out.join("sweep.csv").display(), options.out.join("sweep.png").display());
     Ok(())
 }
@@ -259,12 +317,28 @@ fn print_free_decay(structure: &Structure, runs: &[(&str, &Run)], two_modes: Opt
         let step = run.samples.get(1).map_or(0.0, |s| s.t);
         let modes = analysis::damped_modes(&run.displacements(), step, 2).unwrap_or_default();
         for (k, (omega, ratio)) in modes.iter().enumerate() {
-            println!("| with the tank, mode {} (matrix pencil) | {:.5} | {:.5} |", k + 1, omega / (2.0 * PI), 100.0 * ratio);
+            println!(
+                "| with the tank, mode {} (matrix pencil) | {:.5} | {:.5} |",
+                k + 1,
+                omega / (2.0 * PI),
+                100.0 * ratio
+            );
         }
         let sloshing_mass = tank.liquid_mass * reference::sloshing_mass_fraction(1, tank.length, tank.depth);
         let omega_1 = reference::sloshing_frequency(1, tank.length, tank.depth, 9.81, tank.sigma_over_rho);
-        let (lower, upper) = reference::tuned_damper_frequencies(structure.mass, structure.stiffness, tank.liquid_mass, sloshing_mass, omega_1);
-        println!("| 2-DOF equivalent model (f_1 = {:.4} Hz, m_1 = {sloshing_mass:.4e} kg), modes 1 and 2 | {:.5}, {:.5} | |", omega_1 / (2.0 * PI), lower / (2.0 * PI), upper / (2.0 * PI));
+        let (lower, upper) = reference::tuned_damper_frequencies(
+            structure.mass,
+            structure.stiffness,
+            tank.liquid_mass,
+            sloshing_mass,
+            omega_1,
+        );
+        println!(
+            "| 2-DOF equivalent model (f_1 = {:.4} Hz, m_1 = {sloshing_mass:.4e} kg), modes 1 and 2 | {:.5}, {:.5} | |",
+            omega_1 / (2.0 * PI),
+            lower / (2.0 * PI),
+            upper / (2.0 * PI)
+        );
     }
 }
 
@@ -279,7 +353,12 @@ struct TankModel {
 
 impl TankModel {
     fn of(tank: &mut FmuTank) -> Result<Self, CouplingError> {
-        Ok(Self { liquid_mass: tank.liquid_mass()?, length: tank.real("tank.length")?, depth: tank.real("fill.height")?, sigma_over_rho: tank.sigma_over_rho()? })
+        Ok(Self {
+            liquid_mass: tank.liquid_mass()?,
+            length: tank.real("tank.length")?,
+            depth: tank.real("fill.height")?,
+            sigma_over_rho: tank.sigma_over_rho()?,
+        })
     }
 }
 
@@ -312,28 +391,53 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let oscillator = Oscillator::new(options.structure(), options.forcing());
     let scheme = options.scheme();
     let mut tank = FmuTank::load(&options.fmu, &options.parameters, options.end_time)?;
-    let output_names = coupling::Tank::output_names(&tank);
+    let output_names = coupling::CoupledTank::output_names(&tank);
     let model = TankModel::of(&mut tank)?;
     println!("liquid mass {:e} kg, m_liq / M = {:e}", model.liquid_mass, model.liquid_mass / oscillator.structure.mass);
     let started = std::time::Instant::now();
     let coupled = coupling::run(&oscillator, &mut tank, options.x0, 0.0, options.step, options.end_time, scheme)?;
-    println!("coupled run: {} steps of {} s in {:.1} s wall time", coupled.iterations.len(), options.step, started.elapsed().as_secs_f64());
+    println!(
+        "coupled run: {} steps of {} s in {:.1} s wall time",
+        coupled.iterations.len(),
+        options.step,
+        started.elapsed().as_secs_f64()
+    );
     if let Some(error) = &coupled.stopped {
-        println!("the coupled run stopped: {error}; the samples up to t = {} s are kept", coupled.samples.last().map_or(0.0, |s| s.t));
+        println!(
+            "the coupled run stopped: {error}; the samples up to t = {} s are kept",
+            coupled.samples.last().map_or(0.0, |s| s.t)
+        );
     }
     if let Scheme::Implicit(_) = scheme {
-        println!("implicit coupling: {:.2} iterations per step on average, {} at most", coupled.mean_iterations(), coupled.max_iterations());
+        println!(
+            "implicit coupling: {:.2} iterations per step on average, {} at most",
+            coupled.mean_iterations(),
+            coupled.max_iterations()
+        );
     }
-    let bare = coupling::run(&oscillator, &mut NoTank, options.x0, 0.0, options.step, options.end_time, Scheme::Explicit)?.completed()?;
+    let bare =
+        coupling::run(&oscillator, &mut NoTank, options.x0, 0.0, options.step, options.end_time, Scheme::Explicit)?
+            .completed()?;
     std::fs::create_dir_all(&options.out)?;
     write_csv(&options.out.join("coupled.csv"), &coupled, &output_names)?;
     let s = &oscillator.structure;
-    let title = format!("M = {:.4e} kg, K = {:.4e} N/m, zeta = {:.2} %, {:?} coupling, h = {} ms", s.mass, s.stiffness, 100.0 * s.damping_ratio(), options.scheme, 1e3 * options.step);
+    let title = format!(
+        "M = {:.4e} kg, K = {:.4e} N/m, zeta = {:.2} %, {:?} coupling, h = {} ms",
+        s.mass,
+        s.stiffness,
+        100.0 * s.damping_ratio(),
+        options.scheme,
+        1e3 * options.step
+    );
     plot_run(&options.out.join("coupled.png"), &title, &coupled, Some(&bare))?;
     println!("wrote {} and {}", options.out.join("coupled.csv").display(), options.out.join("coupled.png").display());
     if matches!(oscillator.forcing, Forcing::None) && options.x0 != 0.0 {
         let two_modes = options.two_modes.then_some((&coupled, model));
-        print_free_decay(&oscillator.structure, &[("bare structure, Newmark", &bare), ("with the tank", &coupled)], two_modes);
+        print_free_decay(
+            &oscillator.structure,
+            &[("bare structure, Newmark", &bare), ("with the tank", &coupled)],
+            two_modes,
+        );
     }
     match coupled.stopped {
         Some(error) => Err(error.into()),

@@ -6,11 +6,15 @@
 //! CASE is one of hydrostatic, dam_break, sloshing, surge, poiseuille, hydrostatic_3d_fine,
 //! surface_tension, surface_tension_cost; without it all run (about an hour and a half on 2 cores).
 
-use slosh::reference;
-use slosh::run::prescribed;
+use slosh::run::standalone::prescribed;
 use slosh::scene::{Motion, Scene, SurfaceTensionModel};
 use slosh::solver::Solver;
-use slosh::validation::{dam_break_front, droplet_oscillation, example_scene, forced_surge, free_decay, hydrostatic, laplace, poiseuille, sessile_contact_angle};
+use slosh::studies::reference;
+use slosh::studies::scenes::example_scene;
+use slosh::studies::validation::{
+    dam_break_front, droplet_oscillation, forced_surge, free_decay, hydrostatic, laplace, poiseuille,
+    sessile_contact_angle,
+};
 use std::time::Instant;
 
 fn with_dx(scene: &Scene, dx: f64) -> Scene {
@@ -27,12 +31,20 @@ fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
 
 fn hydrostatic_ladder() {
     println!("## Hydrostatic tank\n");
-    println!("| case | dx [m] | h/dx | floor pressure error | vertical force error | moment error | max \\|u\\| / sqrt(gH), t >= 3 s | wall time [s] |");
+    println!(
+        "| case | dx [m] | h/dx | floor pressure error | vertical force error | moment error | max \\|u\\| / sqrt(gH), t >= 3 s | wall time [s] |"
+    );
     println!("| --- | --- | --- | --- | --- | --- | --- | --- |");
     let two = example_scene("hydrostatic");
     for dx in [0.01, 0.005, 0.0025] {
         let (r, secs) = timed(|| hydrostatic::<2>(&with_dx(&two, dx), 3.0).unwrap());
-        println!("| 2D | {dx} | 2 | {:+.3} % | {:+.4} % | {:+.4} % | {:.2e} | {secs:.0} |", 100.0 * r.floor_pressure_error, 100.0 * r.vertical_force_error, 100.0 * r.moment_error, r.max_velocity);
+        println!(
+            "| 2D | {dx} | 2 | {:+.3} % | {:+.4} % | {:+.4} % | {:.2e} | {secs:.0} |",
+            100.0 * r.floor_pressure_error,
+            100.0 * r.vertical_force_error,
+            100.0 * r.moment_error,
+            r.max_velocity
+        );
     }
     hydrostatic_3d_ladder(&[(0.01, 1.5), (0.01, 2.0)]);
     println!();
@@ -46,7 +58,13 @@ fn hydrostatic_3d_ladder(rows: &[(f64, f64)]) {
         s.numerics.h_over_dx = h;
         s.output.end_time = 4.0;
         let (r, secs) = timed(|| hydrostatic::<3>(&s, 3.0).unwrap());
-        println!("| 3D | {dx} | {h} | {:+.3} % | {:+.4} % | {:+.4} % | {:.2e} | {secs:.0} |", 100.0 * r.floor_pressure_error, 100.0 * r.vertical_force_error, 100.0 * r.moment_error, r.max_velocity);
+        println!(
+            "| 3D | {dx} | {h} | {:+.3} % | {:+.4} % | {:+.4} % | {:.2e} | {secs:.0} |",
+            100.0 * r.floor_pressure_error,
+            100.0 * r.vertical_force_error,
+            100.0 * r.moment_error,
+            r.max_velocity
+        );
     }
 }
 
@@ -73,7 +91,9 @@ fn dam_break_ladder() {
 
 fn sloshing_ladder() {
     println!("## Linear sloshing, free decay of the first mode (h/L = 0.5)\n");
-    println!("| case | particles along L | h/dx | amplitude / h | omega_1 [rad/s] | theory | error | damping ratio | wall time [s] |");
+    println!(
+        "| case | particles along L | h/dx | amplitude / h | omega_1 [rad/s] | theory | error | damping ratio | wall time [s] |"
+    );
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     let two = example_scene("free_decay");
     let length = two.tank.length;
@@ -85,13 +105,22 @@ fn sloshing_ladder() {
         let mut s = with_dx(&two, length / n);
         s.motion = Motion::FreeDecay { amplitude: a * s.fill.height };
         let ((w, w0, zeta), secs) = timed(|| free_decay::<2>(&s).unwrap());
-        println!("| 2D | {n} | 2 | {:.2} | {w:.4} | {w0:.4} | {:+.3} % | {zeta:.4} | {secs:.0} |", amplitude(&s), 100.0 * (w / w0 - 1.0));
+        println!(
+            "| 2D | {n} | 2 | {:.2} | {w:.4} | {w0:.4} | {:+.3} % | {zeta:.4} | {secs:.0} |",
+            amplitude(&s),
+            100.0 * (w / w0 - 1.0)
+        );
     }
     let three = example_scene("free_decay_3d");
     for n in [20.0, 40.0] {
         let s = with_dx(&three, length / n);
         let ((w, w0, zeta), secs) = timed(|| free_decay::<3>(&s).unwrap());
-        println!("| 3D | {n} | {} | {:.2} | {w:.4} | {w0:.4} | {:+.3} % | {zeta:.4} | {secs:.0} |", s.numerics.h_over_dx, amplitude(&s), 100.0 * (w / w0 - 1.0));
+        println!(
+            "| 3D | {n} | {} | {:.2} | {w:.4} | {w0:.4} | {:+.3} % | {zeta:.4} | {secs:.0} |",
+            s.numerics.h_over_dx,
+            amplitude(&s),
+            100.0 * (w / w0 - 1.0)
+        );
     }
     println!();
 }
@@ -104,7 +133,15 @@ fn surge_ladder() {
     for n in [20.0, 40.0, 80.0] {
         let r = forced_surge(&with_dx(&scene, scene.tank.length / n)).unwrap();
         let (total, sloshing) = r.errors();
-        println!("| {n} | {:.4} | {:.4} | {:+.2} % | {:.4} | {:.4} | {:+.2} % |", r.force, r.expected_force, 100.0 * total, r.sloshing_force, r.expected_sloshing_force, 100.0 * sloshing);
+        println!(
+            "| {n} | {:.4} | {:.4} | {:+.2} % | {:.4} | {:.4} | {:+.2} % |",
+            r.force,
+            r.expected_force,
+            100.0 * total,
+            r.sloshing_force,
+            r.expected_sloshing_force,
+            100.0 * sloshing
+        );
     }
     println!();
 }
@@ -133,18 +170,36 @@ fn surface_tension_ladder() {
     for n in [20.0, 40.0] {
         let s = with_dx(&two, 1.0e-3 / n);
         let (r, secs) = timed(|| laplace::<2>(&s, 0.7 * s.output.end_time).unwrap());
-        println!("| 2D Laplace p_inside [Pa] (parasitic max \\|u\\| {:.1e} m/s) | R/{n} | {:.2} | {:.2} | {:+.2} % | {secs:.0} |", r.max_velocity, r.pressure_jump, r.expected, 100.0 * r.error());
+        println!(
+            "| 2D Laplace p_inside [Pa] (parasitic max \\|u\\| {:.1e} m/s) | R/{n} | {:.2} | {:.2} | {:+.2} % | {secs:.0} |",
+            r.max_velocity,
+            r.pressure_jump,
+            r.expected,
+            100.0 * r.error()
+        );
     }
     let three = example_scene("laplace_3d");
     let (r, secs) = timed(|| laplace::<3>(&three, 0.7 * three.output.end_time).unwrap());
-    println!("| 3D Laplace p_inside [Pa] (parasitic max \\|u\\| {:.1e} m/s) | R/8, h = 1.5 dx | {:.2} | {:.2} | {:+.2} % | {secs:.0} |", r.max_velocity, r.pressure_jump, r.expected, 100.0 * r.error());
+    println!(
+        "| 3D Laplace p_inside [Pa] (parasitic max \\|u\\| {:.1e} m/s) | R/8, h = 1.5 dx | {:.2} | {:.2} | {:+.2} % | {secs:.0} |",
+        r.max_velocity,
+        r.pressure_jump,
+        r.expected,
+        100.0 * r.error()
+    );
     let ((w, w0, _), secs) = timed(|| droplet_oscillation(&example_scene("droplet_oscillation")).unwrap());
-    println!("| 2D droplet mode 2, omega [rad/s] | R/20 | {w:.2} | {w0:.2} | {:+.2} % | {secs:.0} |", 100.0 * (w / w0 - 1.0));
+    println!(
+        "| 2D droplet mode 2, omega [rad/s] | R/20 | {w:.2} | {w0:.2} | {:+.2} % | {secs:.0} |",
+        100.0 * (w / w0 - 1.0)
+    );
     let sessile = example_scene("sessile_droplet");
     // the 2D box's area 4 a c = R^2 (theta - sin theta cos theta) gives the cap radius R
     let area = sessile.fill.droplet.as_ref().map_or(f64::NAN, |d| 4.0 * d.semi_axes[0] * d.semi_axes[2]);
-    let csf = [60.0, 90.0, 120.0].map(|theta| (SurfaceTensionModel::Csf, theta, vec![5.0e-5, sessile.numerics.dx, 2.5e-5]));
-    for (model, theta, spacings) in csf.into_iter().chain([(SurfaceTensionModel::Pairwise, 90.0, vec![5.0e-5, sessile.numerics.dx])]) {
+    let csf =
+        [60.0, 90.0, 120.0].map(|theta| (SurfaceTensionModel::Csf, theta, vec![5.0e-5, sessile.numerics.dx, 2.5e-5]));
+    for (model, theta, spacings) in
+        csf.into_iter().chain([(SurfaceTensionModel::Pairwise, 90.0, vec![5.0e-5, sessile.numerics.dx])])
+    {
         for dx in spacings {
             let mut s = with_dx(&sessile, dx);
             s.surface_tension.model = model;
@@ -154,16 +209,27 @@ fn surface_tension_ladder() {
             }
             let cap_radius = reference::circular_cap_radius(theta.to_radians(), area);
             let (angle, secs) = timed(|| sessile_contact_angle::<2>(&s).unwrap_or(f64::NAN));
-            println!("| 2D sessile contact angle [deg], {model:?} | dx = {:.1} um, R/{:.0} | {angle:.1} | {theta} | {:+.1} deg | {secs:.0} |", 1e6 * dx, cap_radius / dx, angle - theta);
+            println!(
+                "| 2D sessile contact angle [deg], {model:?} | dx = {:.1} um, R/{:.0} | {angle:.1} | {theta} | {:+.1} deg | {secs:.0} |",
+                1e6 * dx,
+                cap_radius / dx,
+                angle - theta
+            );
         }
     }
     let slosh = example_scene("capillary_sloshing");
     let ((w, w0, _), secs) = timed(|| free_decay::<2>(&slosh).unwrap());
-    println!("| capillary-gravity sloshing omega_1 [rad/s] | L/40 | {w:.3} | {w0:.3} | {:+.2} % | {secs:.0} |", 100.0 * (w / w0 - 1.0));
+    println!(
+        "| capillary-gravity sloshing omega_1 [rad/s] | L/40 | {w:.3} | {w0:.3} | {:+.2} % | {secs:.0} |",
+        100.0 * (w / w0 - 1.0)
+    );
     let mut off = slosh.clone();
     off.surface_tension.model = SurfaceTensionModel::None;
     let ((w, w0, _), secs) = timed(|| free_decay::<2>(&off).unwrap());
-    println!("| same, surface tension off, vs gravity only | L/40 | {w:.3} | {w0:.3} | {:+.2} % | {secs:.0} |", 100.0 * (w / w0 - 1.0));
+    println!(
+        "| same, surface tension off, vs gravity only | L/40 | {w:.3} | {w0:.3} | {:+.2} % | {secs:.0} |",
+        100.0 * (w / w0 - 1.0)
+    );
     println!();
 }
 
@@ -176,7 +242,12 @@ fn surface_tension_cost() {
     let mut base = example_scene("capillary_sloshing");
     base.numerics.dx = base.tank.length / 80.0;
     base.numerics.threads = 2;
-    for model in [SurfaceTensionModel::None, SurfaceTensionModel::Csf, SurfaceTensionModel::CsfDivergence, SurfaceTensionModel::Pairwise] {
+    for model in [
+        SurfaceTensionModel::None,
+        SurfaceTensionModel::Csf,
+        SurfaceTensionModel::CsfDivergence,
+        SurfaceTensionModel::Pairwise,
+    ] {
         let mut s = base.clone();
         s.surface_tension.model = model;
         let kinematics = prescribed(&s);

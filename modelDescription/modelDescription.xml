@@ -83,7 +83,7 @@
     <!-- 21 --><ScalarVariable name="motion.free_decay_amplitude" valueReference="21" description="initial free-surface tilt eta = A cos(pi x / tank.length) of a free-decay test; 0 = liquid at rest" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- 22 --><ScalarVariable name="surface_tension.model" valueReference="22" description="surface-tension model: 0 none, 1 CSF with contact angle (seed eqs. 25-36), 2 pairwise force (eq. 39), 3 CSF in divergence form (eq. 40), 4 auto (CSF below Bond 1e3, none above)" causality="parameter" variability="fixed" initial="exact">
+    <!-- 22 --><ScalarVariable name="surface_tension.model" valueReference="22" description="surface-tension model: 0 none, 1 CSF with contact angle (formulation eqs. 25-36), 2 pairwise force (eq. 39), 3 CSF in divergence form (eq. 40), 4 auto (CSF below Bond 1e3, none above)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="4"/>
     </ScalarVariable>
     <!-- 23 --><ScalarVariable name="surface_tension.sigma" valueReference="23" description="surface tension sigma" causality="parameter" variability="fixed" initial="exact">

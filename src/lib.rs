@@ -1,40 +1,26 @@
-//! slosh: a weakly-compressible SPH model of a small sloshing tank.
+//! slosh: a weakly-compressible SPH model of a small sloshing tank, shipped as an FMI 2.0
+//! Co-Simulation FMU.
 //!
-//! The solver (this crate's modules below) knows nothing of FMI; `fmi` is the FMI 2.0
-//! Co-Simulation layer around `simulation::Simulation`.
+//! The layers, each importing only those above it in this list (`tests/layering.rs` holds
+//! them to it):
 
-pub mod boundary;
-pub mod contact_angle;
-pub mod continuity;
-pub mod eos;
-pub mod frame;
-pub mod geometry;
-pub mod kernel;
-pub mod linalg;
-pub mod momentum;
-pub mod motion;
-pub mod neighbours;
-pub mod newmark;
-pub mod oscillator;
-pub mod coupling;
-pub mod frequency_response;
-pub mod pairwise_force;
-pub mod particles;
-pub mod renormalisation;
-pub mod scene;
-pub mod solver;
-pub mod stability;
-pub mod surface_tension;
-pub mod timestep;
-pub mod viscosity;
-pub mod worker_pool;
-pub mod diagnostics;
-pub mod dimensionless;
-pub mod output;
-pub mod run;
-pub mod simulation;
-pub mod analysis;
-pub mod reference;
-pub mod bench;
-pub mod validation;
+/// Co-simulation on top of the FMU: the reference structure, the master loop, frequency
+/// response and signal analysis (feature `studies`).
+#[cfg(feature = "studies")]
+pub mod cosim;
+/// The FMI 2.0 Co-Simulation layer around `run::simulation::Simulation`.
 pub mod fmi;
+/// A run of a scene: the one stepping path (`Simulation`), the standalone run, diagnostics,
+/// output files and the throughput benchmark.
+pub mod run;
+/// The scene: one table of every parameter, its bounds, its validation, the `auto` switches
+/// resolved, the dimensionless groups and the prescribed motion.
+pub mod scene;
+/// The solver: the particle state, the tank frame, and the step that combines the terms.
+pub mod solver;
+/// The SPH terms: kernel, neighbour search, equation of state, continuity, momentum,
+/// viscosity, walls, surface tension, time integration; formulas and accumulators only.
+pub mod sph;
+/// Validation and stability studies and their analytic references (feature `studies`).
+#[cfg(feature = "studies")]
+pub mod studies;

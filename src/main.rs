@@ -2,9 +2,9 @@
 
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
-use slosh::run::{RunOptions, run};
+use slosh::run::standalone::{RunOptions, run};
 use slosh::scene::Scene;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -63,7 +63,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Run { scene, out, threads, end_time } => run_command(&scene, out, threads, end_time),
         Command::Bench { threads, steps, repeats, only_2d, h_over_dx, terms } => {
-            bench_command(&threads, steps, repeats, &slosh::bench::Selection { only_2d, h_over_dx, terms });
+            bench_command(&threads, steps, repeats, &slosh::run::bench::Selection { only_2d, h_over_dx, terms });
             Ok(())
         }
         Command::Fmu { out } => fmu_command(&out),
@@ -77,7 +77,7 @@ fn main() -> ExitCode {
     }
 }
 
-fn run_command(path: &PathBuf, out: PathBuf, threads: Option<usize>, end_time: Option<f64>) -> Result<(), String> {
+fn run_command(path: &Path, out: PathBuf, threads: Option<usize>, end_time: Option<f64>) -> Result<(), String> {
     let mut scene = Scene::from_file(path).map_err(|e| e.to_string())?;
     if let Some(t) = threads {
         scene.numerics.threads = t;
@@ -90,16 +90,19 @@ fn run_command(path: &PathBuf, out: PathBuf, threads: Option<usize>, end_time: O
         "slosh: {}D, dx = {} m, h = {} m, c0 = {} m/s{}",
         scene.dimension,
         scene.numerics.dx,
-        scene.smoothing_length(),
-        scene.sound_speed(),
+        scene.resolve().smoothing_length,
+        scene.resolve().sound_speed,
         if scene.fluid.sound_speed.is_none() { " (Mach rule)" } else { "" }
     );
-    for line in slosh::dimensionless::Groups::of(&scene).report(scene.fluid.viscosity) {
+    for line in scene.resolve().groups.report(scene.fluid.viscosity) {
         eprintln!("slosh: {line}");
     }
     let end = scene.output.end_time;
     let bar = ProgressBar::new(1_000_000);
-    bar.set_style(ProgressStyle::with_template("{bar:40} t = {msg} s  [{elapsed_precise} elapsed, ETA {eta}]").expect("valid template"));
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} t = {msg} s  [{elapsed_precise} elapsed, ETA {eta}]")
+            .expect("valid template"),
+    );
     let progress = bar.clone();
     let options = RunOptions {
         out_dir: Some(out.clone()),
@@ -130,12 +133,12 @@ fn fmu_command(out: &std::path::Path) -> Result<(), String> {
     Ok(())
 }
 
-fn bench_command(threads: &[usize], steps: u64, repeats: usize, selection: &slosh::bench::Selection) {
+fn bench_command(threads: &[usize], steps: u64, repeats: usize, selection: &slosh::run::bench::Selection) {
     println!("| case | threads | fluid | walls | ms/step | M particle-steps/s | M interactions/s | bytes/particle |");
     println!("| --- | --- | --- | --- | --- | --- | --- | --- |");
-    for case in slosh::bench::cases(selection) {
+    for case in slosh::run::bench::cases(selection) {
         for &t in threads {
-            let m = slosh::bench::measure(&case, t, steps, repeats);
+            let m = slosh::run::bench::measure(&case, t, steps, repeats);
             println!(
                 "| {} | {} | {} | {} | {:.2} | {:.3} | {:.1} | {:.0} |",
                 m.case,

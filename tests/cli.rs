@@ -10,7 +10,11 @@ fn slosh() -> Command {
 
 fn scenes() -> Vec<PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenes");
-    let mut v: Vec<PathBuf> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|e| e == "toml")).collect();
+    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
     v.sort();
     v
 }
@@ -26,13 +30,19 @@ fn every_example_scene_runs_and_writes_its_time_series() {
     for scene in scenes() {
         let stem = scene.file_stem().unwrap().to_string_lossy().to_string();
         let out = out_dir(&stem);
-        let status = slosh().args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "--end-time", "0"]).output().unwrap();
+        let status = slosh()
+            .args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "--end-time", "0"])
+            .output()
+            .unwrap();
         assert!(status.status.success(), "{stem}: {}", String::from_utf8_lossy(&status.stderr));
         let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
         let mut lines = csv.lines();
         let header: Vec<&str> = lines.next().unwrap().split(',').collect();
         assert_eq!(header[..4], ["time", "force_x", "force_y", "force_z"], "{stem}");
-        assert!(header.contains(&"probe_1") && header.contains(&"dt_limit") && header.last() == Some(&"steps"), "{stem}");
+        assert!(
+            header.contains(&"probe_1") && header.contains(&"dt_limit") && header.last() == Some(&"steps"),
+            "{stem}"
+        );
         let row: Vec<&str> = lines.next().unwrap().split(',').collect();
         assert_eq!(row.len(), header.len(), "{stem}");
         let stderr = String::from_utf8_lossy(&status.stderr);
@@ -44,17 +54,25 @@ fn every_example_scene_runs_and_writes_its_time_series() {
 fn vtk_snapshots_and_their_collection_load_in_a_vtk_reader() {
     let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenes/table_motion.toml");
     let out = out_dir("vtk");
-    let status = slosh().args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "--end-time", "0.02"]).output().unwrap();
+    let status = slosh()
+        .args(["run", scene.to_str().unwrap(), "--out", out.to_str().unwrap(), "--end-time", "0.02"])
+        .output()
+        .unwrap();
     assert!(status.status.success(), "{}", String::from_utf8_lossy(&status.stderr));
     let pvd = std::fs::read_to_string(out.join("particles.pvd")).unwrap();
     assert_eq!(pvd.matches("<DataSet ").count(), 3, "snapshots at t = 0, 0.01, 0.02");
     let vtk = vtkio::Vtk::import(out.join("vtk/particles_000010.vtp")).expect("a valid .vtp");
     let vtkio::model::DataSet::PolyData { pieces, .. } = vtk.data else { panic!("PolyData expected") };
     let vtkio::model::Piece::Inline(piece) = &pieces[0] else { panic!("inline piece expected") };
-    let names: Vec<String> = piece.data.point.iter().map(|a| match a {
-        vtkio::model::Attribute::DataArray(d) => d.name.clone(),
-        vtkio::model::Attribute::Field { name, .. } => name.clone(),
-    }).collect();
+    let names: Vec<String> = piece
+        .data
+        .point
+        .iter()
+        .map(|a| match a {
+            vtkio::model::Attribute::DataArray(d) => d.name.clone(),
+            vtkio::model::Attribute::Field { name, .. } => name.clone(),
+        })
+        .collect();
     assert_eq!(names, ["velocity", "pressure", "density", "kind"]);
 }
 
@@ -64,7 +82,8 @@ fn an_invalid_scene_is_refused_naming_the_field() {
     std::fs::create_dir_all(&dir).unwrap();
     let scene = dir.join("bad.toml");
     std::fs::write(&scene, "[tank]\nheight = 0.01\n[fill]\nheight = 0.02\n").unwrap();
-    let status = slosh().args(["run", scene.to_str().unwrap(), "--out", dir.join("o").to_str().unwrap()]).output().unwrap();
+    let status =
+        slosh().args(["run", scene.to_str().unwrap(), "--out", dir.join("o").to_str().unwrap()]).output().unwrap();
     assert!(!status.status.success());
     let stderr = String::from_utf8_lossy(&status.stderr);
     assert!(stderr.contains("fill.height = 0.02: must lie in [0, 0.01]"), "{stderr}");

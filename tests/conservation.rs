@@ -2,10 +2,11 @@
 //! wall force against the momentum balance, the order of the time integration, and results
 //! that do not depend on the thread count.
 
-use slosh::frame::to_solver;
 use slosh::scene::{Motion, Scene};
 use slosh::solver::Solver;
-use slosh::validation::{example_scene, sample};
+use slosh::solver::frame::to_solver;
+use slosh::studies::scenes::example_scene;
+use slosh::studies::validation::sample;
 
 const G: f64 = 9.81;
 
@@ -24,7 +25,9 @@ fn total_energy(s: &Solver<2>) -> f64 {
     let p = &s.state().particles;
     let eos = s.config().eos;
     p.fluid()
-        .map(|i| p.mass[i] * (0.5 * p.velocity[i].norm_squared() + G * p.position[i][1] + eos.internal_energy(p.density[i])))
+        .map(|i| {
+            p.mass[i] * (0.5 * p.velocity[i].norm_squared() + G * p.position[i][1] + eos.internal_energy(p.density[i]))
+        })
         .sum()
 }
 
@@ -69,7 +72,7 @@ fn wall_force_equals_the_momentum_balance() {
     let checks = sample::<2, _>(&scene, |s| {
         let state = s.state();
         let p = &state.particles;
-        let body = to_solver::<2>(&(s.config().gravity - state.kinematics.acceleration));
+        let body = to_solver::<2>(&(s.config().gravity.full - state.kinematics.acceleration));
         let balance: nalgebra::Vector2<f64> = p.fluid().map(|i| (body - state.acceleration[i]) * p.mass[i]).sum();
         let wall = to_solver::<2>(&state.loads.force);
         ((wall - balance).norm(), balance.norm())
@@ -89,8 +92,7 @@ fn halving_the_step_quarters_the_error() {
     let end_state = |dt: f64| {
         let mut s = scene.clone();
         s.numerics.fixed_dt = Some(dt);
-        let last = sample::<2, _>(&s, |solver| solver.state().particles.clone()).unwrap().pop().unwrap();
-        last
+        sample::<2, _>(&s, |solver| solver.state().particles.clone()).unwrap().pop().unwrap()
     };
     let dt = 2.0e-4;
     let reference = end_state(dt / 8.0);
@@ -111,7 +113,11 @@ fn one_and_two_threads_give_identical_time_series() {
     let run = |threads: usize| {
         let mut s = scene.clone();
         s.numerics.threads = threads;
-        slosh::run::run(&s, slosh::run::RunOptions { out_dir: None, on_output: Box::new(|_| {}) }).unwrap()
+        slosh::run::standalone::run(
+            &s,
+            slosh::run::standalone::RunOptions { out_dir: None, on_output: Box::new(|_| {}) },
+        )
+        .unwrap()
     };
     assert_eq!(run(1), run(2));
 }

@@ -1,18 +1,17 @@
-//! The structure of `slosh::oscillator` coupled to the packaged SloshingTank.fmu through the fmi
-//! crate, by the master of `slosh::coupling` that examples/oscillator.rs runs. The tuned-damper
+//! The structure of `slosh::cosim::oscillator` coupled to the packaged SloshingTank.fmu through the fmi
+//! crate, by the master of `slosh::cosim::coupling` that examples/oscillator.rs runs. The tuned-damper
 //! and added-mass checks use the gravity-only 7.2 mm tank (its first mode is also near 10 Hz;
 //! surface tension off), coarse particles (dx = 0.3 mm, 12 across its 3.6 mm fill) and short
 //! runs keep them fast.
 
-#[path = "support/fmu_tank.rs"]
-mod fmu_tank;
 #[path = "support/packaged_fmu.rs"]
 mod packaged_fmu;
 
-use fmu_tank::FmuTank;
-use slosh::coupling::{self, Implicit, NoTank, Run, Scheme};
-use slosh::oscillator::{Forcing, Oscillator, Structure};
-use slosh::{analysis, reference};
+use slosh::cosim::analysis;
+use slosh::cosim::coupling::{self, Implicit, NoTank, Run, Scheme};
+use slosh::cosim::fmu_tank::{self, FmuTank};
+use slosh::cosim::oscillator::{Forcing, Oscillator, Structure};
+use slosh::studies::reference;
 use std::path::{Path, PathBuf};
 
 const DX: f64 = 3e-4;
@@ -39,15 +38,22 @@ fn an_empty_tank_leaves_the_structures_free_decay() {
     // Without liquid the Mach rule gives c0 = 0: the sound speed is given, that of the default fill.
     let c0 = 10.0 * (9.81f64 * 3.6e-3).sqrt();
     let end_time = 0.5;
-    let mut tank = FmuTank::load(&fmu, &parameters(&[("fill.height", 0.0), ("fluid.sound_speed", c0)]), end_time).unwrap();
+    let mut tank =
+        FmuTank::load(&fmu, &parameters(&[("fill.height", 0.0), ("fluid.sound_speed", c0)]), end_time).unwrap();
     let structure = Structure::seed();
     let oscillator = Oscillator::new(structure, Forcing::None);
-    let run = coupling::run(&oscillator, &mut tank, X0, 0.0, STEP, end_time, Scheme::Explicit).and_then(Run::completed).unwrap();
+    let run = coupling::run(&oscillator, &mut tank, X0, 0.0, STEP, end_time, Scheme::Explicit)
+        .and_then(Run::completed)
+        .unwrap();
     assert!(run.samples.iter().all(|s| s.force == 0.0), "an empty tank pushes with no force");
     let (omega, ratio) = run.damped_frequency().unwrap();
     let (omega_n, zeta) = (structure.natural_frequency(), structure.damping_ratio());
     let root = (1.0 - zeta * zeta).sqrt();
-    println!("omega_d {omega} rad/s (analytic {}), lambda / omega_d {ratio} (analytic {})", omega_n * root, zeta / root);
+    println!(
+        "omega_d {omega} rad/s (analytic {}), lambda / omega_d {ratio} (analytic {})",
+        omega_n * root,
+        zeta / root
+    );
     assert!((omega / (omega_n * root) - 1.0).abs() < 1e-3, "omega_d {omega}, analytic {}", omega_n * root);
     assert!((ratio / (zeta / root) - 1.0).abs() < 1e-3, "lambda / omega_d {ratio}, analytic {}", zeta / root);
     std::fs::remove_dir_all(fmu.parent().unwrap()).ok();
@@ -70,27 +76,45 @@ fn explicit_and_implicit_coupling_agree_at_a_small_mass_ratio() {
     let end_time = 0.1;
     let structure = Structure::seed();
     let oscillator = Oscillator::new(structure, Forcing::None);
-    let mass_ratio = FmuTank::load(&fmu, &parameters(&[]), end_time).and_then(|mut tank| tank.liquid_mass()).unwrap() / structure.mass;
+    let mass_ratio = FmuTank::load(&fmu, &parameters(&[]), end_time).and_then(|mut tank| tank.liquid_mass()).unwrap()
+        / structure.mass;
     let coupled = |scheme: Scheme, step: f64| {
         let mut tank = FmuTank::load(&fmu, &parameters(&[]), end_time).unwrap();
         coupling::run(&oscillator, &mut tank, X0, 0.0, step, end_time, scheme).and_then(Run::completed).unwrap()
     };
-    let bare = coupling::run(&oscillator, &mut NoTank, X0, 0.0, STEP, end_time, Scheme::Explicit).and_then(Run::completed).unwrap();
-    let [explicit, implicit] = [Scheme::Explicit, Scheme::Implicit(Implicit::default())].map(|scheme| coupled(scheme, STEP));
-    let [explicit_half, implicit_half] = [Scheme::Explicit, Scheme::Implicit(Implicit::default())].map(|scheme| coupled(scheme, 0.5 * STEP));
+    let bare = coupling::run(&oscillator, &mut NoTank, X0, 0.0, STEP, end_time, Scheme::Explicit)
+        .and_then(Run::completed)
+        .unwrap();
+    let [explicit, implicit] =
+        [Scheme::Explicit, Scheme::Implicit(Implicit::default())].map(|scheme| coupled(scheme, STEP));
+    let [explicit_half, implicit_half] =
+        [Scheme::Explicit, Scheme::Implicit(Implicit::default())].map(|scheme| coupled(scheme, 0.5 * STEP));
     let liquid_effect = largest_difference(&implicit, &bare);
     let rigid_estimate = X0 * structure.natural_frequency() * end_time * mass_ratio / 2.0;
     // Compare at the coarse step's communication points, every second one of the fine run's.
-    let every_second = |run: &Run| Run { samples: run.samples.iter().step_by(2).cloned().collect(), iterations: Vec::new(), stopped: None };
-    let (difference, difference_half) = (largest_difference(&explicit, &implicit), largest_difference(&every_second(&explicit_half), &every_second(&implicit_half)));
+    let every_second = |run: &Run| Run {
+        samples: run.samples.iter().step_by(2).cloned().collect(),
+        iterations: Vec::new(),
+        stopped: None,
+    };
+    let (difference, difference_half) = (
+        largest_difference(&explicit, &implicit),
+        largest_difference(&every_second(&explicit_half), &every_second(&implicit_half)),
+    );
     let ratio = difference / difference_half;
     println!(
         "mu = {mass_ratio:e}: liquid effect {liquid_effect:e} m (rigid estimate {rigid_estimate:e} m); |x_explicit - x_implicit| = {difference:e} m at h, {difference_half:e} m at h/2 (ratio {ratio}); implicit iterations {:.2} mean, {} max",
         implicit.mean_iterations(),
         implicit.max_iterations()
     );
-    assert!(liquid_effect > 0.0 && liquid_effect < rigid_estimate, "the liquid moves the structure by {liquid_effect:e} m, rigid estimate {rigid_estimate:e} m");
-    assert!(difference < liquid_effect, "explicit and implicit differ by {difference:e} m, the liquid's effect is {liquid_effect:e} m");
+    assert!(
+        liquid_effect > 0.0 && liquid_effect < rigid_estimate,
+        "the liquid moves the structure by {liquid_effect:e} m, rigid estimate {rigid_estimate:e} m"
+    );
+    assert!(
+        difference < liquid_effect,
+        "explicit and implicit differ by {difference:e} m, the liquid's effect is {liquid_effect:e} m"
+    );
     assert!(ratio >= 2.0, "halving h divides the scheme difference by only {ratio}");
     assert!(implicit.max_iterations() < Implicit::default().max_iterations);
     std::fs::remove_dir_all(fmu.parent().unwrap()).ok();
@@ -106,7 +130,13 @@ fn a_tuned_tank_splits_the_resonance_as_the_two_dof_model() {
     let fmu = packaged("tuned");
     let (length, width, depth, g) = (7.2e-3, 5.0e-3, 3.6e-3, 9.81);
     let end_time = 1.5;
-    let tank_parameters = [("tank.length", length), ("tank.width", width), ("tank.height", 2.0 * depth), ("fill.height", depth), ("surface_tension.model", 0.0)];
+    let tank_parameters = [
+        ("tank.length", length),
+        ("tank.width", width),
+        ("tank.height", 2.0 * depth),
+        ("fill.height", depth),
+        ("surface_tension.model", 0.0),
+    ];
     let mut tank = FmuTank::load(&fmu, &parameters(&tank_parameters), end_time).unwrap();
     let liquid_mass = tank.liquid_mass().unwrap();
     let sloshing_mass = liquid_mass * reference::sloshing_mass_fraction(1, length, depth);
@@ -117,11 +147,15 @@ fn a_tuned_tank_splits_the_resonance_as_the_two_dof_model() {
     let (lower, upper) = reference::tuned_damper_frequencies(mass, stiffness, liquid_mass, sloshing_mass, omega_1);
     let oscillator = Oscillator::new(Structure::from_damping_ratio(mass, stiffness, 0.0, 0.0), Forcing::None);
     let x0 = 5e-5;
-    let run = coupling::run(&oscillator, &mut tank, x0, 0.0, STEP, end_time, Scheme::Explicit).and_then(Run::completed).unwrap();
+    let run = coupling::run(&oscillator, &mut tank, x0, 0.0, STEP, end_time, Scheme::Explicit)
+        .and_then(Run::completed)
+        .unwrap();
     let decimation = 2;
     let x: Vec<f64> = run.displacements().into_iter().step_by(decimation).collect();
     let modes = analysis::damped_modes(&x, decimation as f64 * STEP, 2).unwrap();
-    println!("M = {mass:e} kg, K = {stiffness} N/m, m_1 = {sloshing_mass:e} kg; 2-DOF model {lower} and {upper} rad/s; coupled SPH {modes:?} (omega, lambda / omega)");
+    println!(
+        "M = {mass:e} kg, K = {stiffness} N/m, m_1 = {sloshing_mass:e} kg; 2-DOF model {lower} and {upper} rad/s; coupled SPH {modes:?} (omega, lambda / omega)"
+    );
     for ((omega, _), expected) in modes.iter().zip([lower, upper]) {
         assert!((omega / expected - 1.0).abs() < 0.02, "coupled mode at {omega} rad/s, 2-DOF model {expected} rad/s");
     }
@@ -137,8 +171,15 @@ fn a_tuned_tank_splits_the_resonance_as_the_two_dof_model() {
 fn at_a_mass_ratio_of_one_explicit_coupling_diverges_and_implicit_does_not() {
     let fmu = packaged("added-mass");
     let (x0, step, end_time) = (1e-5, 2e-3, 0.3);
-    let tank_parameters = [("tank.length", 7.2e-3), ("tank.width", 5.0e-3), ("tank.height", 7.2e-3), ("fill.height", 3.6e-3), ("surface_tension.model", 0.0)];
-    let mass = FmuTank::load(&fmu, &parameters(&tank_parameters), end_time).and_then(|mut tank| tank.liquid_mass()).unwrap();
+    let tank_parameters = [
+        ("tank.length", 7.2e-3),
+        ("tank.width", 5.0e-3),
+        ("tank.height", 7.2e-3),
+        ("fill.height", 3.6e-3),
+        ("surface_tension.model", 0.0),
+    ];
+    let mass =
+        FmuTank::load(&fmu, &parameters(&tank_parameters), end_time).and_then(|mut tank| tank.liquid_mass()).unwrap();
     let stiffness = mass * (2.0 * std::f64::consts::PI * 10.0f64).powi(2);
     let oscillator = Oscillator::new(Structure::from_damping_ratio(mass, stiffness, 0.0, 0.0), Forcing::None);
     let coupled = |scheme: Scheme| {
@@ -160,8 +201,16 @@ fn at_a_mass_ratio_of_one_explicit_coupling_diverges_and_implicit_does_not() {
         implicit.max_iterations()
     );
     assert!(step > 10.0 * sph_step);
-    assert!(explicit.stopped.is_some() || largest(&explicit) > 2.0 * x0, "explicit coupling stayed bounded: max |x| = {:e} m", largest(&explicit));
+    assert!(
+        explicit.stopped.is_some() || largest(&explicit) > 2.0 * x0,
+        "explicit coupling stayed bounded: max |x| = {:e} m",
+        largest(&explicit)
+    );
     let implicit = implicit.completed().unwrap();
-    assert!(largest(&implicit) <= x0, "implicit coupling raised |x| to {:e} m, above x0 = {x0:e} m", largest(&implicit));
+    assert!(
+        largest(&implicit) <= x0,
+        "implicit coupling raised |x| to {:e} m, above x0 = {x0:e} m",
+        largest(&implicit)
+    );
     std::fs::remove_dir_all(fmu.parent().unwrap()).ok();
 }

@@ -1,7 +1,8 @@
 //! Validation 2: the 2D dam break against the surge-front data of Martin & Moyce (1952),
 //! shared/reference/dam_break.md (n^2 = 2, a = 2.25 in series), for 1 <= T <= 3.
 
-use slosh::validation::{dam_break_front, example_scene};
+use slosh::studies::scenes::example_scene;
+use slosh::studies::validation::dam_break_front;
 
 #[test]
 fn surge_front_follows_martin_and_moyce() {

@@ -2,10 +2,10 @@
 //! term of Antuono et al. (2010) vanishes for a linear density field and damps a bump.
 
 use nalgebra::Vector2;
-use slosh::continuity;
-use slosh::kernel::WendlandC2;
-use slosh::renormalisation::{self, Renormalised, Sums};
 use slosh::scene::DensityDiffusion;
+use slosh::sph::continuity;
+use slosh::sph::kernel::WendlandC2;
+use slosh::sph::renormalisation::{self, Renormalised, Sums};
 
 const N: i64 = 25;
 const DX: f64 = 1e-3;
@@ -45,7 +45,14 @@ impl Lattice {
         let grad_i = self.renormalised(i).density_gradient;
         self.neighbours(i)
             .map(|(j, x_ij, r)| {
-                let psi = continuity::psi(mode, self.rho[i], self.rho[j], &grad_i, &self.renormalised(j).density_gradient, &x_ij);
+                let psi = continuity::psi(
+                    mode,
+                    self.rho[i],
+                    self.rho[j],
+                    &grad_i,
+                    &self.renormalised(j).density_gradient,
+                    &x_ij,
+                );
                 continuity::diffusion_pair(psi, self.kernel.gradient_factor(r), self.volume)
             })
             .sum()
@@ -55,7 +62,8 @@ impl Lattice {
     fn interior(&self) -> impl Iterator<Item = usize> + '_ {
         let margin = 2.0 * self.kernel.support();
         let extent = (N - 1) as f64 * DX;
-        (0..self.x.len()).filter(move |&i| self.x[i].iter().all(|&c| c >= margin - 1e-12 && c <= extent - margin + 1e-12))
+        (0..self.x.len())
+            .filter(move |&i| self.x[i].iter().all(|&c| c >= margin - 1e-12 && c <= extent - margin + 1e-12))
     }
 }
 

@@ -14,7 +14,14 @@ use std::sync::Mutex;
 type Log = Mutex<Vec<(fmi2Status, String, String)>>;
 
 /// A logger with the logger's fixed arguments and the one string the FMU passes for "%s".
-extern "C" fn record(environment: fmi2ComponentEnvironment, _name: fmi2String, status: fmi2Status, category: fmi2String, format: fmi2String, message: fmi2String) {
+extern "C" fn record(
+    environment: fmi2ComponentEnvironment,
+    _name: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    format: fmi2String,
+    message: fmi2String,
+) {
     // SAFETY: the environment is the Log of `Fmu::instantiate`, which outlives the instance;
     // the strings are NUL-terminated for the call.
     unsafe {
@@ -30,8 +37,19 @@ fn callbacks(log: &Log) -> fmi2CallbackFunctions {
     // SAFETY: on the C calling convention of this platform a variadic call with one pointer
     // argument after the format reaches a function with that argument fixed (as ctypes-based
     // importers such as fmpy rely on).
-    let logger = unsafe { std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(record) };
-    fmi2CallbackFunctions { logger: Some(logger), allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: log as *const Log as *mut _ }
+    let logger = unsafe {
+        std::mem::transmute::<
+            Fixed,
+            unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
+        >(record)
+    };
+    fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: log as *const Log as *mut _,
+    }
 }
 
 fn vr(name: &str) -> fmi2ValueReference {
@@ -66,7 +84,17 @@ impl Fmu {
         let (name, guid) = (CString::new(name).unwrap(), CString::new(guid).unwrap());
         let resources = c"file:///tmp/slosh%20fmu/resources";
         // SAFETY: valid strings and callbacks; the log outlives the instance.
-        let c = unsafe { fmi2Instantiate(name.as_ptr(), fmu_type, guid.as_ptr(), resources.as_ptr(), &functions, fmi2False, fmi2False) };
+        let c = unsafe {
+            fmi2Instantiate(
+                name.as_ptr(),
+                fmu_type,
+                guid.as_ptr(),
+                resources.as_ptr(),
+                &functions,
+                fmi2False,
+                fmi2False,
+            )
+        };
         (c, log)
     }
 
@@ -160,7 +188,17 @@ fn instantiate_refuses_what_it_cannot_serve_and_says_why() {
     assert!(c.is_null());
     assert!(log.lock().unwrap()[0].2.contains("ModelExchange"));
     // SAFETY: NULL callbacks are what is being refused.
-    let c = unsafe { fmi2Instantiate(c"tank".as_ptr(), fmi2CoSimulation, CString::new(GUID).unwrap().as_ptr(), null(), null(), fmi2False, fmi2False) };
+    let c = unsafe {
+        fmi2Instantiate(
+            c"tank".as_ptr(),
+            fmi2CoSimulation,
+            CString::new(GUID).unwrap().as_ptr(),
+            null(),
+            null(),
+            fmi2False,
+            fmi2False,
+        )
+    };
     assert!(c.is_null());
 }
 
@@ -338,7 +376,7 @@ fn debug_logging_reports_each_step_under_log_solver() {
 
 #[test]
 fn input_derivatives_ramp_the_input_over_one_step_only() {
-    use slosh::simulation::{Simulation, TankKinematics};
+    use slosh::run::simulation::{Simulation, TankKinematics};
     let (a0, rate) = (1.0, 400.0);
     let fmu = Fmu::initialised(a0);
     // SAFETY: one-element arrays.
@@ -372,7 +410,8 @@ fn particle_snapshots_are_written_at_their_interval() {
         assert_eq!(fmi2ExitInitializationMode(fmu.c), fmi2OK);
     }
     fmu.run(0.0, 4, |_| 0.0);
-    let mut names: Vec<String> = std::fs::read_dir(&folder).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+    let mut names: Vec<String> =
+        std::fs::read_dir(&folder).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
     names.sort();
     assert_eq!(names, ["particles_000000.vtp", "particles_000001.vtp", "particles_000002.vtp"]);
 }

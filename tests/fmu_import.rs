@@ -8,7 +8,7 @@
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::{FmiImport, FmiStatus};
-use slosh::reference::{sloshing_frequency, sloshing_mass_fraction};
+use slosh::studies::reference::{sloshing_frequency, sloshing_mass_fraction};
 use std::path::Path;
 
 #[path = "support/packaged_fmu.rs"]
@@ -28,11 +28,14 @@ fn get_real(instance: &mut InstanceCS, vr: u32) -> f64 {
 
 /// Horizontal force on a 2D rectangular tank (length L, depth h) whose acceleration steps from
 /// 0 to a_x at t = 0, from linear potential theory (the step response of the transfer function of
-/// `slosh::reference::surge_force_amplitude`): F_x(t) = -a_x [m - sum_{n odd} m_n cos(omega_n t)].
+/// `slosh::studies::reference::surge_force_amplitude`): F_x(t) = -a_x [m - sum_{n odd} m_n cos(omega_n t)].
 /// At t = 0+ only the impulsive mass m - sum m_n (about m/2 at h = L/2) follows the tank; the
 /// rigid value -m a_x is the average over the sloshing periods.
 fn step_response_force(t: f64, a_x: f64, mass: f64, length: f64, depth: f64, g: f64) -> f64 {
-    let sloshing: f64 = (1..400).step_by(2).map(|n| sloshing_mass_fraction(n, length, depth) * (sloshing_frequency(n, length, depth, g, 0.0) * t).cos()).sum();
+    let sloshing: f64 = (1..400)
+        .step_by(2)
+        .map(|n| sloshing_mass_fraction(n, length, depth) * (sloshing_frequency(n, length, depth, g, 0.0) * t).cos())
+        .sum();
     -a_x * mass * (1.0 - sloshing)
 }
 
@@ -57,7 +60,13 @@ fn the_packaged_fmu_runs_under_the_fmi_crate() {
     Common::enter_initialization_mode(&mut tank).unwrap();
     Common::exit_initialization_mode(&mut tank).unwrap();
 
-    for (name, value) in [("tank.length", length), ("tank.width", width), ("fill.height", depth), ("fluid.density", density), ("numerics.dx", dx)] {
+    for (name, value) in [
+        ("tank.length", length),
+        ("tank.width", width),
+        ("fill.height", depth),
+        ("fluid.density", density),
+        ("numerics.dx", dx),
+    ] {
         assert_eq!(get_real(&mut tank, vr(&import, name)), value, "{name}");
     }
     let mass = density * depth * length * width;
@@ -69,10 +78,21 @@ fn the_packaged_fmu_runs_under_the_fmi_crate() {
     assert!((weight / (-mass * g) - 1.0).abs() < 0.05, "force.z = {weight:e} N at rest, -m g = {:e} N", -mass * g);
 
     tank.set_real(&[vr(&import, "tank.acceleration.x")], &[a_x]).unwrap();
-    let outputs: Vec<u32> = ["force.x", "force.y", "force.z", "sloshing_force.x", "sloshing_force.z", "moment.y", "kinetic_energy", "probe_left.elevation", "probe_right.elevation", "solver.dt"]
-        .iter()
-        .map(|name| vr(&import, name))
-        .collect();
+    let outputs: Vec<u32> = [
+        "force.x",
+        "force.y",
+        "force.z",
+        "sloshing_force.x",
+        "sloshing_force.z",
+        "moment.y",
+        "kinetic_energy",
+        "probe_left.elevation",
+        "probe_right.elevation",
+        "solver.dt",
+    ]
+    .iter()
+    .map(|name| vr(&import, name))
+    .collect();
     let mut forces = Vec::new();
     let mut saved = None;
     for k in 0..steps {
@@ -85,11 +105,32 @@ fn the_packaged_fmu_runs_under_the_fmi_crate() {
         tank.get_real(&outputs, &mut values).unwrap();
         assert!(values.iter().all(|v| v.is_finite()), "outputs at t = {}: {values:?}", t + dt);
         let reference = step_response_force(t + dt, a_x, mass, length, depth, g);
-        println!("t = {:.3} s: force.x = {:+.4e} N, potential theory {reference:+.4e} N, force.z = {:+.4e} N", t + dt, values[0], values[2]);
-        assert!(values[0] < 0.0, "accelerated along +x, the liquid pushes the tank back: force.x = {:e} at t = {}", values[0], t + dt);
-        assert!((values[2] / (-mass * g) - 1.0).abs() < 0.05, "force.z = {:e} at t = {}, -m g = {:e}", values[2], t + dt, -mass * g);
+        println!(
+            "t = {:.3} s: force.x = {:+.4e} N, potential theory {reference:+.4e} N, force.z = {:+.4e} N",
+            t + dt,
+            values[0],
+            values[2]
+        );
+        assert!(
+            values[0] < 0.0,
+            "accelerated along +x, the liquid pushes the tank back: force.x = {:e} at t = {}",
+            values[0],
+            t + dt
+        );
+        assert!(
+            (values[2] / (-mass * g) - 1.0).abs() < 0.05,
+            "force.z = {:e} at t = {}, -m g = {:e}",
+            values[2],
+            t + dt,
+            -mass * g
+        );
         // sloshing_force = force - m (g - a): along x, force.x + m a_x.
-        assert!((values[3] - (values[0] + mass * a_x)).abs() < 0.01 * mass * a_x, "sloshing_force.x = {:e}, force.x = {:e}", values[3], values[0]);
+        assert!(
+            (values[3] - (values[0] + mass * a_x)).abs() < 0.01 * mass * a_x,
+            "sloshing_force.x = {:e}, force.x = {:e}",
+            values[3],
+            values[0]
+        );
         forces.push((values[0], reference));
     }
 
@@ -104,8 +145,14 @@ fn the_packaged_fmu_runs_under_the_fmi_crate() {
     let mean = |f: fn(&(f64, f64)) -> f64| forces.iter().map(f).sum::<f64>() / forces.len() as f64;
     let (mean_force, mean_reference) = (mean(|f| f.0), mean(|f| f.1));
     let ratio = mean_force / mean_reference;
-    println!("mean force.x {mean_force:e} N, potential theory {mean_reference:e} N (ratio {ratio:.3}), rigid -m a_x = {:e} N", -mass * a_x);
-    assert!((0.75..1.35).contains(&ratio), "mean force.x {mean_force:e} N is {ratio:.3} times the potential theory's {mean_reference:e} N");
+    println!(
+        "mean force.x {mean_force:e} N, potential theory {mean_reference:e} N (ratio {ratio:.3}), rigid -m a_x = {:e} N",
+        -mass * a_x
+    );
+    assert!(
+        (0.75..1.35).contains(&ratio),
+        "mean force.x {mean_force:e} N is {ratio:.3} times the potential theory's {mean_reference:e} N"
+    );
 
     // Back to the state saved at t = 5 ms: the same step gives the same force.
     let saved = saved.unwrap();

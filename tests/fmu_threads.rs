@@ -9,7 +9,15 @@ use slosh::fmi::variables::VARIABLES;
 use std::ffi::CString;
 use std::ptr::null;
 
-extern "C" fn ignore(_: fmi2ComponentEnvironment, _: fmi2String, _: fmi2Status, _: fmi2String, _: fmi2String, _: fmi2String) {}
+extern "C" fn ignore(
+    _: fmi2ComponentEnvironment,
+    _: fmi2String,
+    _: fmi2Status,
+    _: fmi2String,
+    _: fmi2String,
+    _: fmi2String,
+) {
+}
 
 fn process_threads() -> usize {
     let status = std::fs::read_to_string("/proc/self/status").unwrap();
@@ -34,15 +42,37 @@ fn freeing_instances_leaves_no_thread_behind() {
     type Fixed = extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, fmi2String);
     // SAFETY: on this platform's C convention a variadic call with one pointer after the format
     // reaches a function with that argument fixed.
-    let logger = unsafe { std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(ignore) };
-    let functions = fmi2CallbackFunctions { logger: Some(logger), allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() };
+    let logger = unsafe {
+        std::mem::transmute::<
+            Fixed,
+            unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
+        >(ignore)
+    };
+    let functions = fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
     let guid = CString::new(GUID).unwrap();
-    let (dx, threads) = (VARIABLES.iter().find(|v| v.name == "numerics.dx").unwrap().value_reference, VARIABLES.iter().find(|v| v.name == "numerics.threads").unwrap().value_reference);
+    let (dx, threads) = (
+        VARIABLES.iter().find(|v| v.name == "numerics.dx").unwrap().value_reference,
+        VARIABLES.iter().find(|v| v.name == "numerics.threads").unwrap().value_reference,
+    );
     let before = process_threads();
     for _ in 0..3 {
         // SAFETY: valid strings, callbacks and one-element arrays; the instance is freed once.
         unsafe {
-            let c = fmi2Instantiate(c"tank".as_ptr(), fmi2CoSimulation, guid.as_ptr(), null(), &functions, fmi2False, fmi2False);
+            let c = fmi2Instantiate(
+                c"tank".as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                null(),
+                &functions,
+                fmi2False,
+                fmi2False,
+            );
             assert_eq!(fmi2SetReal(c, &dx, 1, &4e-4), fmi2OK);
             assert_eq!(fmi2SetInteger(c, &threads, 1, &3), fmi2OK);
             assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);

@@ -2,7 +2,8 @@
 //! the weight, moment against W L/2, residual velocity against sqrt(g H), mass to round-off;
 //! 2D and 3D.
 
-use slosh::validation::{Hydrostatic, example_scene};
+use slosh::studies::scenes::example_scene;
+use slosh::studies::validation::Hydrostatic;
 
 /// The bars of the issue: pressure 1 %, force and moment 0.5 %, mass exact; the velocity bound
 /// is the caller's.
@@ -23,12 +24,12 @@ fn check(dimension: usize, r: Hydrostatic, velocity_bound: f64) {
 
 #[test]
 fn two_d_tank_at_rest_is_hydrostatic() {
-    check(2, slosh::validation::hydrostatic::<2>(&example_scene("hydrostatic"), 3.0).unwrap(), 1e-3);
+    check(2, slosh::studies::validation::hydrostatic::<2>(&example_scene("hydrostatic"), 3.0).unwrap(), 1e-3);
 }
 
 /// 10 layers deep, 5 across: the residual velocity at this resolution is about 6e-3 sqrt(gH)
 /// (docs/validation.md), so it is held to 1e-2 here; pressure, force and moment meet the bars.
 #[test]
 fn three_d_tank_at_rest_is_hydrostatic() {
-    check(3, slosh::validation::hydrostatic::<3>(&example_scene("hydrostatic_3d"), 2.0).unwrap(), 1e-2);
+    check(3, slosh::studies::validation::hydrostatic::<3>(&example_scene("hydrostatic_3d"), 2.0).unwrap(), 1e-2);
 }

@@ -2,7 +2,8 @@
 //! against the series solution of Morris, Fox & Zhu (1997): 2 % at steady state, 5 % during
 //! the transient.
 
-use slosh::validation::{example_scene, poiseuille};
+use slosh::studies::scenes::example_scene;
+use slosh::studies::validation::poiseuille;
 
 #[test]
 fn velocity_profile_matches_the_series_solution() {

@@ -2,10 +2,14 @@
 //! omega_1^2 = g k tanh(k h); forced surge below resonance against linear potential theory
 //! (shared/reference/analytic.md).
 
-use slosh::validation::{example_scene, forced_surge, free_decay};
+use slosh::studies::scenes::example_scene;
+use slosh::studies::validation::{forced_surge, free_decay};
 
 fn check_free_decay(dimension: usize, (measured, expected, zeta): (f64, f64, f64)) {
-    eprintln!("{dimension}D linear sloshing: omega_1 {measured:.4} vs theory {expected:.4} rad/s ({:+.3} %), damping ratio {zeta:.4}", 100.0 * (measured / expected - 1.0));
+    eprintln!(
+        "{dimension}D linear sloshing: omega_1 {measured:.4} vs theory {expected:.4} rad/s ({:+.3} %), damping ratio {zeta:.4}",
+        100.0 * (measured / expected - 1.0)
+    );
     assert!((measured / expected - 1.0).abs() < 0.01);
 }
 
@@ -25,7 +29,7 @@ fn three_d_first_mode_frequency_matches_linear_theory() {
 fn probes_read_the_initial_free_surface() {
     let scene = example_scene("free_decay");
     let slosh::scene::Motion::FreeDecay { amplitude } = scene.motion else { panic!("free-decay scene") };
-    let sim = slosh::simulation::Simulation::new(&scene, Default::default()).unwrap();
+    let sim = slosh::run::simulation::Simulation::new(&scene, Default::default()).unwrap();
     let d = sim.diagnostics();
     let expected = amplitude * (0.05 * std::f64::consts::PI).cos();
     for (probe, sign) in d.probes.iter().zip([1.0, -1.0]) {

@@ -2,10 +2,10 @@
 //! the limit, and keeps its last good state.
 
 use nalgebra::Vector3;
-use slosh::frame::TankKinematics;
 use slosh::scene::{Scene, SurfaceTensionModel};
+use slosh::solver::frame::TankKinematics;
 use slosh::solver::{Solver, SolverError};
-use slosh::stability::{at_rest, gravity_tank, surge};
+use slosh::studies::stability::{at_rest, gravity_tank, surge};
 
 /// The 7.2 mm gravity-only tank, coarse.
 fn tank() -> Scene {
@@ -24,13 +24,16 @@ fn an_acceleration_that_would_stall_the_run_is_refused_naming_the_limit() {
     let absurd = |_: f64| TankKinematics { acceleration: Vector3::new(1e12, 0.0, 0.0) };
     let error = solver.advance_to(2e-3, &absurd).unwrap_err();
     let SolverError::Unstable { time, reason } = &error else { panic!("expected a refusal, got {error}") };
-    assert!(["cfl limit", "force limit"].iter().any(|l| reason.contains(l)) && reason.contains("min_dt_fraction"), "{reason}");
+    assert!(
+        ["cfl limit", "force limit"].iter().any(|l| reason.contains(l)) && reason.contains("min_dt_fraction"),
+        "{reason}"
+    );
     assert_eq!(*time, before.time, "the first step under the absurd acceleration is refused");
     assert_eq!(solver.state(), &before, "the state before it is kept");
 }
 
 use slosh::scene::Motion;
-use slosh::stability::{Outcome, assess};
+use slosh::studies::stability::{Outcome, assess};
 
 /// The energy the tank at rest makes up over the same time (its walls' pressure extrapolation
 /// is not a conservative force, nor is the CSF): the floor any run's energy bookkeeping is
@@ -56,7 +59,11 @@ fn bounded_or_refused(name: &str, scene: &Scene) -> Outcome {
                 b.energy_excess, b.work_in_and_out, b.max_velocity, b.max_density_deviation, b.steps
             );
             assert!(b.mass_exact && b.inside, "{name}: mass exact {}, inside {}", b.mass_exact, b.inside);
-            assert!(b.energy_excess <= b.allowed_excess(floor), "{name}: the liquid made up {:.3e} J/m beyond the work done on it", b.energy_excess);
+            assert!(
+                b.energy_excess <= b.allowed_excess(floor),
+                "{name}: the liquid made up {:.3e} J/m beyond the work done on it",
+                b.energy_excess
+            );
         }
         Outcome::Refused(error) => {
             eprintln!("{name}: refused: {error}");
@@ -74,7 +81,6 @@ fn amplitude_extremes_end_bounded_or_refused() {
     assert!(matches!(noise_floor, Outcome::Bounded(_)), "the smallest motion is refused");
     bounded_or_refused("A = 0.1 L at f1 (roof impact)", &surge(tank(), 0.1, 1.0, 5.0));
 }
-
 
 #[test]
 fn frequency_extremes_and_resonance_end_bounded_or_refused() {
@@ -143,7 +149,9 @@ fn capillary(bond: f64, sound_speed: Option<f64>) -> Scene {
 /// The speed of a capillary wave of the kernel scale, sqrt(2 pi sigma / (rho h)): the capillary
 /// step limit is the CFL step of it.
 fn capillary_speed(scene: &Scene) -> f64 {
-    (2.0 * std::f64::consts::PI * scene.surface_tension.sigma / (scene.fluid.density * scene.smoothing_length())).sqrt()
+    (2.0 * std::f64::consts::PI * scene.surface_tension.sigma
+        / (scene.fluid.density * scene.resolve().smoothing_length))
+        .sqrt()
 }
 
 /// Surface tension from water's (Bond 6.97 in this tank) to Bond 0.1. The Mach rule's sound
@@ -160,7 +168,12 @@ fn surface_tension_up_to_bond_0_1_ends_bounded_or_refused() {
     for bond in [1.0, 0.1] {
         let refused = capillary(bond, None).validate().unwrap_err().to_string();
         eprintln!("Bond {bond}, Mach rule: refused: {refused}");
-        assert!(refused.contains("surface_tension.sigma") && refused.contains("the capillary step limit below the CFL step") && refused.contains("give fluid.sound_speed, at least"), "{refused}");
+        assert!(
+            refused.contains("surface_tension.sigma")
+                && refused.contains("the capillary step limit below the CFL step")
+                && refused.contains("give fluid.sound_speed, at least"),
+            "{refused}"
+        );
     }
     let bond_1 = capillary(1.0, None);
     let bond_1 = capillary(1.0, Some(1.05 * capillary_speed(&bond_1)));
@@ -169,5 +182,8 @@ fn surface_tension_up_to_bond_0_1_ends_bounded_or_refused() {
     let bond_0_1 = capillary(0.1, None);
     let bond_0_1 = capillary(0.1, Some(3.0 * capillary_speed(&bond_0_1)));
     bond_0_1.validate().unwrap();
-    assert!(matches!(bounded_or_refused("Bond 0.1, c0 = 3 sqrt(2 pi sigma / (rho h))", &bond_0_1), Outcome::Bounded(_)));
+    assert!(matches!(
+        bounded_or_refused("Bond 0.1, c0 = 3 sqrt(2 pi sigma / (rho h))", &bond_0_1),
+        Outcome::Bounded(_)
+    ));
 }

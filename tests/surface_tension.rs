@@ -1,9 +1,10 @@
 //! Issue 5: surface tension and the contact angle against the analytic references of
 //! shared/reference/analytic.md, at coarse resolution (docs/validation.md has the ladders).
 
-use slosh::reference;
 use slosh::scene::{Scene, SurfaceTension, SurfaceTensionModel};
-use slosh::validation::{self, example_scene};
+use slosh::studies::reference;
+use slosh::studies::scenes::example_scene;
+use slosh::studies::validation;
 
 fn report_laplace(dimension: usize, r: &validation::Laplace) {
     eprintln!(
@@ -39,7 +40,10 @@ fn three_d_cube_droplet_relaxes_to_the_laplace_pressure() {
 #[test]
 fn two_d_droplet_oscillates_at_the_mode_two_frequency() {
     let (omega, expected, zeta) = validation::droplet_oscillation(&example_scene("droplet_oscillation")).unwrap();
-    eprintln!("2D droplet mode 2: omega {omega:.2} vs {expected:.2} rad/s ({:+.2} %), damping ratio {zeta:.4}", 100.0 * (omega / expected - 1.0));
+    eprintln!(
+        "2D droplet mode 2: omega {omega:.2} vs {expected:.2} rad/s ({:+.2} %), damping ratio {zeta:.4}",
+        100.0 * (omega / expected - 1.0)
+    );
     assert!((omega / expected - 1.0).abs() < 0.05);
 }
 
@@ -101,8 +105,12 @@ fn capillary_gravity_sloshing_frequency() {
 
 /// Every output column of a run, bit for bit.
 fn outputs(scene: &Scene) -> Vec<String> {
-    let rows = slosh::run::run(scene, slosh::run::RunOptions { out_dir: None, on_output: Box::new(|_| {}) }).unwrap();
-    rows.iter().map(slosh::output::csv_row).collect()
+    let rows = slosh::run::standalone::run(
+        scene,
+        slosh::run::standalone::RunOptions { out_dir: None, on_output: Box::new(|_| {}) },
+    )
+    .unwrap();
+    rows.iter().map(slosh::run::output::csv_row).collect()
 }
 
 /// Model off: the surface_tension section changes nothing, whatever its other values; and a

@@ -6,7 +6,8 @@ use super::variables::{Causality, VARIABLES};
 use std::fmt::Write;
 
 pub fn index_html() -> String {
-    let mut html = String::from("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>SloshingTank</title></head><body>\n");
+    let mut html =
+        String::from("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>SloshingTank</title></head><body>\n");
     html.push_str("<h1>SloshingTank</h1>\n<p>");
     html.push_str(&escape(env!("CARGO_PKG_DESCRIPTION")));
     html.push_str(
@@ -15,9 +16,14 @@ pub fn index_html() -> String {
          A step that goes unstable or gets a non-finite input returns fmi2Discard and sets the fmi2Terminated status; \
          the outputs are those of the last good state.</p>\n",
     );
-    for (causality, title) in [(Causality::Parameter, "Parameters"), (Causality::Input, "Inputs"), (Causality::Output, "Outputs")] {
+    for (causality, title) in
+        [(Causality::Parameter, "Parameters"), (Causality::Input, "Inputs"), (Causality::Output, "Outputs")]
+    {
         // Writing to a String cannot fail.
-        let _ = writeln!(html, "<h2>{title}</h2>\n<table border=\"1\">\n<tr><th>name</th><th>type</th><th>unit</th><th>start</th><th>meaning</th></tr>");
+        let _ = writeln!(
+            html,
+            "<h2>{title}</h2>\n<table border=\"1\">\n<tr><th>name</th><th>type</th><th>unit</th><th>start</th><th>meaning</th></tr>"
+        );
         for v in VARIABLES.iter().filter(|v| v.causality == causality) {
             let _ = writeln!(
                 html,

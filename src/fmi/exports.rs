@@ -100,7 +100,9 @@ fn log_sink(logger: Logger, environment: fmi2ComponentEnvironment, instance_name
         // SAFETY: the logger and its environment are the importer's, valid for the instance's
         // life (FMI 2.0 sec. 2.1.5); every string lives through the call, and the format "%s"
         // makes the logger read exactly the one string argument passed.
-        unsafe { logger(environment, name.as_ptr(), to_c(status), category.as_ptr(), c"%s".as_ptr(), message.as_ptr()) };
+        unsafe {
+            logger(environment, name.as_ptr(), to_c(status), category.as_ptr(), c"%s".as_ptr(), message.as_ptr())
+        };
     })
 }
 
@@ -143,9 +145,17 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return null_mut();
         };
         // SAFETY: NULL or NUL-terminated strings, valid during the call; each is copied.
-        let (name, guid, resources) = unsafe { (text(instance_name).unwrap_or_default(), text(guid).unwrap_or_default(), text(resource_location)) };
+        let (name, guid, resources) = unsafe {
+            (text(instance_name).unwrap_or_default(), text(guid).unwrap_or_default(), text(resource_location))
+        };
         let sink = log_sink(logger, callbacks.componentEnvironment, name);
-        let request = InstantiateRequest { name, co_simulation: fmu_type == fmi2CoSimulation, guid, resource_location: resources, logging_on: logging_on != fmi2False };
+        let request = InstantiateRequest {
+            name,
+            co_simulation: fmu_type == fmi2CoSimulation,
+            guid,
+            resource_location: resources,
+            logging_on: logging_on != fmi2False,
+        };
         Instance::instantiate(request, sink).map_or(null_mut(), |instance| Box::into_raw(Box::new(instance)).cast())
     };
     catch_unwind(AssertUnwindSafe(instantiate)).unwrap_or(null_mut())
@@ -167,11 +177,17 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 /// # Safety
 /// `c` is a component of fmi2Instantiate; `categories` holds `n` C strings.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, logging_on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
     const F: &str = "fmi2SetDebugLogging";
     let body = |instance: &mut Instance| {
         // SAFETY: the importer passes `n` strings, NUL-terminated, valid during the call.
-        let names: Option<Vec<&str>> = unsafe { array(categories, n).and_then(|a| a.iter().map(|&s| text(s)).collect()) };
+        let names: Option<Vec<&str>> =
+            unsafe { array(categories, n).and_then(|a| a.iter().map(|&s| text(s)).collect()) };
         match names {
             Some(names) => instance.set_debug_logging(logging_on != fmi2False, &names),
             None => instance.error(&format!("{F}: a category is NULL or not UTF-8")),
@@ -184,9 +200,20 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, logging_on: fmi2B
 /// # Safety
 /// `c` is a component of fmi2Instantiate.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, _tolerance_defined: fmi2Boolean, _tolerance: fmi2Real, start_time: fmi2Real, stop_time_defined: fmi2Boolean, stop_time: fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
     // SAFETY: `c` is the importer's live component (with_instance's contract).
-    unsafe { with_instance(c, "fmi2SetupExperiment", |instance| instance.setup_experiment(start_time, (stop_time_defined != fmi2False).then_some(stop_time))) }
+    unsafe {
+        with_instance(c, "fmi2SetupExperiment", |instance| {
+            instance.setup_experiment(start_time, (stop_time_defined != fmi2False).then_some(stop_time))
+        })
+    }
 }
 
 /// # Safety
@@ -225,19 +252,26 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 ///
 /// # Safety
 /// `c` is a component of fmi2Instantiate; `vr` and `value` hold `nvr` elements.
-unsafe fn get_values<T: Copy>(c: fmi2Component, function: &str, vr: *const fmi2ValueReference, nvr: usize, value: *mut T, extract: fn(Value) -> Option<T>) -> fmi2Status {
+unsafe fn get_values<T: Copy>(
+    c: fmi2Component,
+    function: &str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    extract: fn(Value) -> Option<T>,
+) -> fmi2Status {
     let body = |instance: &mut Instance| {
         // SAFETY: the importer passes arrays of `nvr` elements (FMI 2.0 sec. 2.1.7).
         let (Some(refs), Some(out)) = (unsafe { array(vr, nvr) }, unsafe { array_mut(value, nvr) }) else {
             return null_argument(instance, function);
-    };
-    match instance.get(function, refs, extract) {
-        Ok(values) => {
-            out.copy_from_slice(&values);
-            Status::Ok
+        };
+        match instance.get(function, refs, extract) {
+            Ok(values) => {
+                out.copy_from_slice(&values);
+                Status::Ok
+            }
+            Err(status) => status,
         }
-        Err(status) => status,
-    }
     };
     // SAFETY: `c` is the importer's live component (with_instance's contract).
     unsafe { with_instance(c, function, body) }
@@ -247,13 +281,20 @@ unsafe fn get_values<T: Copy>(c: fmi2Component, function: &str, vr: *const fmi2V
 ///
 /// # Safety
 /// `c` is a component of fmi2Instantiate; `vr` and `value` hold `nvr` elements.
-unsafe fn set_values<T: Copy>(c: fmi2Component, function: &str, vr: *const fmi2ValueReference, nvr: usize, value: *const T, wrap: fn(T) -> Value<'static>) -> fmi2Status {
+unsafe fn set_values<T: Copy>(
+    c: fmi2Component,
+    function: &str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    wrap: fn(T) -> Value<'static>,
+) -> fmi2Status {
     let body = |instance: &mut Instance| {
         // SAFETY: the importer passes arrays of `nvr` elements (FMI 2.0 sec. 2.1.7).
         let (Some(refs), Some(values)) = (unsafe { array(vr, nvr) }, unsafe { array(value, nvr) }) else {
             return null_argument(instance, function);
-    };
-    instance.set(function, refs, values.iter().map(|&x| wrap(x)))
+        };
+        instance.set(function, refs, values.iter().map(|&x| wrap(x)))
     };
     // SAFETY: `c` is the importer's live component (with_instance's contract).
     unsafe { with_instance(c, function, body) }
@@ -262,7 +303,12 @@ unsafe fn set_values<T: Copy>(c: fmi2Component, function: &str, vr: *const fmi2V
 /// # Safety
 /// `c` is a component of fmi2Instantiate; `vr` and `value` hold `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     // SAFETY: the caller's contract is get_values' contract.
     unsafe {
         get_values(c, "fmi2GetReal", vr, nvr, value, |v| match v {
@@ -275,7 +321,12 @@ pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueRefer
 /// # Safety
 /// `c` is a component of fmi2Instantiate; `vr` and `value` hold `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     // SAFETY: the caller's contract is get_values' contract.
     unsafe {
         get_values(c, "fmi2GetInteger", vr, nvr, value, |v| match v {
@@ -288,7 +339,12 @@ pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueRe
 /// # Safety
 /// `c` is a component of fmi2Instantiate; `vr` and `value` hold `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     // SAFETY: the caller's contract is get_values' contract.
     unsafe {
         get_values(c, "fmi2GetBoolean", vr, nvr, value, |v| match v {
@@ -301,21 +357,26 @@ pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueRe
 /// # Safety
 /// `c` is a component of fmi2Instantiate; `vr` and `value` hold `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
     const F: &str = "fmi2GetString";
     let body = |instance: &mut Instance| {
         // SAFETY: the importer passes arrays of `nvr` elements (FMI 2.0 sec. 2.1.7).
         let (Some(refs), Some(out)) = (unsafe { array(vr, nvr) }, unsafe { array_mut(value, nvr) }) else {
             return null_argument(instance, F);
-    };
-    match instance.get_strings(refs) {
-        Ok(strings) => {
-            // The strings stay owned by the instance until its next fmi2GetString.
-            out.iter_mut().zip(strings).for_each(|(o, s)| *o = s.as_ptr());
-            Status::Ok
+        };
+        match instance.get_strings(refs) {
+            Ok(strings) => {
+                // The strings stay owned by the instance until its next fmi2GetString.
+                out.iter_mut().zip(strings).for_each(|(o, s)| *o = s.as_ptr());
+                Status::Ok
+            }
+            Err(status) => status,
         }
-        Err(status) => status,
-    }
     };
     // SAFETY: `c` is the importer's live component (with_instance's contract).
     unsafe { with_instance(c, F, body) }
@@ -324,7 +385,12 @@ pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueRef
 /// # Safety
 /// `c` is a component of fmi2Instantiate; `vr` and `value` hold `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
     // SAFETY: the caller's contract is set_values' contract.
     unsafe { set_values(c, "fmi2SetReal", vr, nvr, value, Value::Real) }
 }
@@ -332,7 +398,12 @@ pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueRefer
 /// # Safety
 /// `c` is a component of fmi2Instantiate; `vr` and `value` hold `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
     // SAFETY: the caller's contract is set_values' contract.
     unsafe { set_values(c, "fmi2SetInteger", vr, nvr, value, Value::Integer) }
 }
@@ -340,7 +411,12 @@ pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueRe
 /// # Safety
 /// `c` is a component of fmi2Instantiate; `vr` and `value` hold `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
     // SAFETY: the caller's contract is set_values' contract.
     unsafe { set_values(c, "fmi2SetBoolean", vr, nvr, value, |b| Value::Boolean(b != fmi2False)) }
 }
@@ -349,20 +425,25 @@ pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueRe
 /// `c` is a component of fmi2Instantiate; `vr` and `value` hold `nvr` elements, the strings
 /// NUL-terminated.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
     const F: &str = "fmi2SetString";
     let body = |instance: &mut Instance| {
         // SAFETY: the importer passes arrays of `nvr` elements (FMI 2.0 sec. 2.1.7).
         let (Some(refs), Some(values)) = (unsafe { array(vr, nvr) }, unsafe { array(value, nvr) }) else {
             return null_argument(instance, F);
-    };
-    // SAFETY: each string is NUL-terminated and valid during the call; the instance
-    // copies what it keeps.
-    let texts: Option<Vec<&str>> = values.iter().map(|&s| unsafe { text(s) }).collect();
-    match texts {
-        Some(texts) => instance.set(F, refs, texts.into_iter().map(Value::String)),
-        None => instance.error(&format!("{F}: a value is NULL or not UTF-8")),
-    }
+        };
+        // SAFETY: each string is NUL-terminated and valid during the call; the instance
+        // copies what it keeps.
+        let texts: Option<Vec<&str>> = values.iter().map(|&s| unsafe { text(s) }).collect();
+        match texts {
+            Some(texts) => instance.set(F, refs, texts.into_iter().map(Value::String)),
+            None => instance.error(&format!("{F}: a value is NULL or not UTF-8")),
+        }
     };
     // SAFETY: `c` is the importer's live component (with_instance's contract).
     unsafe { with_instance(c, F, body) }
@@ -445,7 +526,11 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUs
 /// # Safety
 /// `c` is a component of fmi2Instantiate; `state` a state of this FMU; `size` valid for writes.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     const F: &str = "fmi2SerializedFMUstateSize";
     let body = |instance: &mut Instance| {
         // SAFETY: `state` is NULL or a live FmuState; `size` NULL or writable.
@@ -465,19 +550,29 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi
 /// `c` is a component of fmi2Instantiate; `state` a state of this FMU; `bytes` holds `size`
 /// writable bytes.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     const F: &str = "fmi2SerializeFMUstate";
     let body = |instance: &mut Instance| {
         // SAFETY: `state` is NULL or a live FmuState; `bytes` holds `size` writable bytes.
-        let (Some(saved), Some(out)) = (unsafe { (state.cast::<FmuState>().as_ref(), array_mut(bytes.cast::<u8>(), size)) }) else {
+        let (Some(saved), Some(out)) =
+            (unsafe { (state.cast::<FmuState>().as_ref(), array_mut(bytes.cast::<u8>(), size)) })
+        else {
             return null_argument(instance, F);
-    };
-    let serialised = saved.to_bytes();
-    if serialised.len() != size {
-        return instance.error(&format!("{F}: size is {size} bytes, the state needs {} (fmi2SerializedFMUstateSize)", serialised.len()));
-    }
-    out.copy_from_slice(&serialised);
-    Status::Ok
+        };
+        let serialised = saved.to_bytes();
+        if serialised.len() != size {
+            return instance.error(&format!(
+                "{F}: size is {size} bytes, the state needs {} (fmi2SerializedFMUstateSize)",
+                serialised.len()
+            ));
+        }
+        out.copy_from_slice(&serialised);
+        Status::Ok
     };
     // SAFETY: `c` is the importer's live component (with_instance's contract).
     unsafe { with_instance(c, F, body) }
@@ -487,21 +582,26 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUs
 /// `c` is a component of fmi2Instantiate; `bytes` holds `size` bytes; `state` is valid for
 /// writes, `*state` NULL or a state of this FMU not yet freed.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     const F: &str = "fmi2DeSerializeFMUstate";
     let body = |instance: &mut Instance| {
         // SAFETY: `bytes` holds `size` readable bytes.
         let Some(input) = unsafe { array(bytes.cast::<u8>(), size) }.filter(|_| !state.is_null()) else {
             return null_argument(instance, F);
-    };
-    match FmuState::from_bytes(input) {
-        // SAFETY: `state` is non-NULL and, by the caller's contract, valid.
-        Ok(saved) => {
-            unsafe { store_state(state, saved) };
-            Status::Ok
+        };
+        match FmuState::from_bytes(input) {
+            // SAFETY: `state` is non-NULL and, by the caller's contract, valid.
+            Ok(saved) => {
+                unsafe { store_state(state, saved) };
+                Status::Ok
+            }
+            Err(reason) => instance.error(&format!("{F}: {reason}")),
         }
-        Err(reason) => instance.error(&format!("{F}: {reason}")),
-    }
     };
     // SAFETY: `c` is the importer's live component (with_instance's contract).
     unsafe { with_instance(c, F, body) }
@@ -527,14 +627,22 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 /// # Safety
 /// `c` is a component of fmi2Instantiate; the arrays hold `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *const fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
     const F: &str = "fmi2SetRealInputDerivatives";
     let body = |instance: &mut Instance| {
         // SAFETY: the importer passes arrays of `nvr` elements (FMI 2.0 sec. 4.2.1).
-        let (Some(refs), Some(orders), Some(values)) = (unsafe { (array(vr, nvr), array(order, nvr), array(value, nvr)) }) else {
+        let (Some(refs), Some(orders), Some(values)) =
+            (unsafe { (array(vr, nvr), array(order, nvr), array(value, nvr)) })
+        else {
             return null_argument(instance, F);
-    };
-    instance.set_input_derivatives(refs, orders, values)
+        };
+        instance.set_input_derivatives(refs, orders, values)
     };
     // SAFETY: `c` is the importer's live component (with_instance's contract).
     unsafe { with_instance(c, F, body) }
@@ -543,7 +651,13 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, vr: *cons
 /// # Safety
 /// `c` is a component of fmi2Instantiate.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _nvr: usize, _order: *const fmi2Integer, _value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
     const F: &str = "fmi2GetRealOutputDerivatives";
     // SAFETY: `c` is the importer's live component (with_instance's contract).
     unsafe { with_instance(c, F, |instance| instance.unsupported(F, "maxOutputDerivativeOrder is 0")) }
@@ -552,9 +666,18 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *co
 /// # Safety
 /// `c` is a component of fmi2Instantiate.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, current_communication_point: fmi2Real, communication_step_size: fmi2Real, _no_set_fmu_state_prior: fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    current_communication_point: fmi2Real,
+    communication_step_size: fmi2Real,
+    _no_set_fmu_state_prior: fmi2Boolean,
+) -> fmi2Status {
     // SAFETY: `c` is the importer's live component (with_instance's contract).
-    unsafe { with_instance(c, "fmi2DoStep", |instance| instance.do_step(current_communication_point, communication_step_size)) }
+    unsafe {
+        with_instance(c, "fmi2DoStep", |instance| {
+            instance.do_step(current_communication_point, communication_step_size)
+        })
+    }
 }
 
 /// # Safety
@@ -570,7 +693,13 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
 ///
 /// # Safety
 /// `c` is a component of fmi2Instantiate; `value` is NULL or valid for writes.
-unsafe fn get_status<T>(c: fmi2Component, function: &str, kind: fmi2StatusKind, value: *mut T, read: impl FnOnce(&Instance, fmi2StatusKind) -> Option<T>) -> fmi2Status {
+unsafe fn get_status<T>(
+    c: fmi2Component,
+    function: &str,
+    kind: fmi2StatusKind,
+    value: *mut T,
+    read: impl FnOnce(&Instance, fmi2StatusKind) -> Option<T>,
+) -> fmi2Status {
     let body = |instance: &mut Instance| {
         if let Err(status) = instance.status_query(function) {
             return status;
@@ -578,14 +707,14 @@ unsafe fn get_status<T>(c: fmi2Component, function: &str, kind: fmi2StatusKind, 
         // SAFETY: `value` is NULL or valid for writes, by the caller's contract.
         let Some(out) = (unsafe { value.as_mut() }) else {
             return null_argument(instance, function);
-    };
-    match read(instance, kind) {
-        Some(v) => {
-            *out = v;
-            Status::Ok
+        };
+        match read(instance, kind) {
+            Some(v) => {
+                *out = v;
+                Status::Ok
+            }
+            None => instance.status_unavailable(function, kind),
         }
-        None => instance.status_unavailable(function, kind),
-    }
     };
     // SAFETY: `c` is the importer's live component (with_instance's contract).
     unsafe { with_instance(c, function, body) }
@@ -604,13 +733,21 @@ pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, kind: fmi2StatusKind, v
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
     // SAFETY: the caller's contract is get_status' contract.
-    unsafe { get_status(c, "fmi2GetRealStatus", kind, value, |instance, kind| (kind == fmi2LastSuccessfulTime).then(|| instance.time())) }
+    unsafe {
+        get_status(c, "fmi2GetRealStatus", kind, value, |instance, kind| {
+            (kind == fmi2LastSuccessfulTime).then(|| instance.time())
+        })
+    }
 }
 
 /// # Safety
 /// `c` is a component of fmi2Instantiate; `value` valid for writes.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     // SAFETY: the caller's contract is get_status' contract.
     unsafe { get_status(c, "fmi2GetIntegerStatus", kind, value, |_, _| None) }
 }
@@ -618,17 +755,27 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, kind: fmi2Status
 /// # Safety
 /// `c` is a component of fmi2Instantiate; `value` valid for writes.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     // SAFETY: the caller's contract is get_status' contract.
     unsafe {
-        get_status(c, "fmi2GetBooleanStatus", kind, value, |instance, kind| (kind == fmi2Terminated).then(|| if instance.terminated() { fmi2True } else { fmi2False }))
+        get_status(c, "fmi2GetBooleanStatus", kind, value, |instance, kind| {
+            (kind == fmi2Terminated).then(|| if instance.terminated() { fmi2True } else { fmi2False })
+        })
     }
 }
 
 /// # Safety
 /// `c` is a component of fmi2Instantiate; `value` valid for writes.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
     // SAFETY: the caller's contract is get_status' contract.
     unsafe { get_status(c, "fmi2GetStringStatus", kind, value, |_, _| None) }
 }

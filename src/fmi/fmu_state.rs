@@ -1,7 +1,7 @@
 //! A saved FMU state (fmi2GetFMUstate) and its byte form (fmi2SerializeFMUstate).
 
 use super::GUID;
-use crate::simulation::Snapshot;
+use crate::run::simulation::Snapshot;
 use serde::{Deserialize, Serialize};
 
 /// Everything that determines what the instance does next: the parameters, the inputs and the
@@ -25,7 +25,8 @@ impl FmuState {
     }
 
     pub fn from_bytes(bytes: &[u8]) -> Result<Self, String> {
-        let state: Self = postcard::from_bytes(bytes).map_err(|e| format!("the bytes are not a serialised SloshingTank state ({e})"))?;
+        let state: Self = postcard::from_bytes(bytes)
+            .map_err(|e| format!("the bytes are not a serialised SloshingTank state ({e})"))?;
         if state.guid != GUID {
             return Err(format!("the state was saved by an FMU with GUID {}, this one is {GUID}", state.guid));
         }

@@ -1,12 +1,10 @@
-//! One FMU instance: the FMI 2.0 Co-Simulation state machine around a `Simulation`, in safe
-//! Rust. `exports` turns C calls into calls of these methods.
+//! One FMU instance: the FMI 2.0 Co-Simulation state machine around the model
+//! (`model::SloshingTank`), in safe Rust. `exports` turns C calls into calls of these methods.
 
 use super::fmu_state::FmuState;
-use super::variables::{self, Access, Causality, Values, Variable};
+use super::model::{SloshingTank, TIME_TOLERANCE};
+use super::variables::{self, Access, Causality, Variable};
 use super::{GUID, LOG_CATEGORIES};
-use crate::scene::{Scene, SceneError};
-use crate::simulation::{Simulation, TankKinematics};
-use nalgebra::Vector3;
 use std::ffi::CString;
 use std::path::PathBuf;
 
@@ -95,16 +93,11 @@ pub struct InstantiateRequest<'a> {
 /// Everything fmi2Reset puts back.
 #[derive(Default)]
 struct Run {
-    values: Values,
-    /// d(input)/dt over the coming step, from fmi2SetRealInputDerivatives.
-    input_derivatives: [f64; 3],
+    model: SloshingTank,
     start_time: f64,
     stop_time: Option<f64>,
-    simulation: Option<Simulation>,
     /// Set when a step failed: the importer must not step again (fmi2Terminated status).
     terminated: bool,
-    /// Index k of the last particle snapshot written, at t = k * output.vtk_interval.
-    vtk_written: Option<u64>,
 }
 
 pub struct Instance {
@@ -117,21 +110,31 @@ pub struct Instance {
     returned_strings: Vec<CString>,
 }
 
-/// Relative tolerance on the communication point and the stop time (jitter of the master's
-/// time arithmetic).
-const TIME_TOLERANCE: f64 = 1e-9;
-
 impl Instance {
     /// The instance, or None after logging why the request is refused.
     pub fn instantiate(request: InstantiateRequest, sink: LogSink) -> Option<Self> {
         if let Err(reason) = check_request(&request) {
-            sink(Status::Error, LOG_CATEGORIES[Category::StatusError as usize].0, &format!("fmi2Instantiate: {reason}"));
+            sink(
+                Status::Error,
+                LOG_CATEGORIES[Category::StatusError as usize].0,
+                &format!("fmi2Instantiate: {reason}"),
+            );
             return None;
         }
-        let instance = Self { sink, enabled: [true, true, request.logging_on], phase: Instantiated, run: Run::default(), returned_strings: Vec::new() };
+        let instance = Self {
+            sink,
+            enabled: [true, true, request.logging_on],
+            phase: Instantiated,
+            run: Run::default(),
+            returned_strings: Vec::new(),
+        };
         match request.resource_location.map(resource_folder) {
             Some(Ok(folder)) => instance.debug(&format!("resources at {}", folder.display())),
-            Some(Err(reason)) => instance.log(Status::Warning, Category::StatusWarning, &format!("fmi2Instantiate: resourceLocation {reason}; the FMU needs no resources")),
+            Some(Err(reason)) => instance.log(
+                Status::Warning,
+                Category::StatusWarning,
+                &format!("fmi2Instantiate: resourceLocation {reason}; the FMU needs no resources"),
+            ),
             None => {}
         }
         Some(instance)
@@ -158,7 +161,11 @@ impl Instance {
         if phases.contains(self.phase) {
             Ok(())
         } else if self.phase == Fatal {
-            self.log(Status::Fatal, Category::StatusError, &format!("{function}: the instance failed fatally earlier; only fmi2FreeInstance is allowed"));
+            self.log(
+                Status::Fatal,
+                Category::StatusError,
+                &format!("{function}: the instance failed fatally earlier; only fmi2FreeInstance is allowed"),
+            );
             Err(Status::Fatal)
         } else {
             Err(self.error(&format!("{function}: illegal call sequence (the instance is in {:?})", self.phase)))
@@ -194,7 +201,9 @@ impl Instance {
             return status;
         }
         if !start_time.is_finite() || stop_time.is_some_and(|stop| !(stop >= start_time)) {
-            return self.error(&format!("fmi2SetupExperiment: startTime {start_time} and stopTime {stop_time:?} do not form an interval"));
+            return self.error(&format!(
+                "fmi2SetupExperiment: startTime {start_time} and stopTime {stop_time:?} do not form an interval"
+            ));
         }
         self.run.start_time = start_time;
         self.run.stop_time = stop_time;
@@ -214,21 +223,10 @@ impl Instance {
         if let Err(status) = self.allowed("fmi2ExitInitializationMode", INITIALIZATION) {
             return status;
         }
-        let scene = &self.run.values.scene;
-        if let Err(e) = scene.validate() {
-            return self.error(&format!("fmi2ExitInitializationMode: invalid parameter {}", describe_scene_error(&e)));
+        match self.run.model.initialise() {
+            Ok(log) => log.iter().for_each(|line| self.debug(line)),
+            Err(reason) => return self.error(&format!("fmi2ExitInitializationMode: {reason}")),
         }
-        let kinematics = TankKinematics { acceleration: Vector3::from(self.run.values.acceleration) };
-        let simulation = match Simulation::new(scene, kinematics) {
-            Ok(simulation) => simulation,
-            Err(e) => return self.error(&format!("fmi2ExitInitializationMode: {e}")),
-        };
-        self.debug(&format!("{} fluid and {} wall particles, c0 = {} m/s", simulation.particle_count().0, simulation.particle_count().1, simulation.sound_speed()));
-        for line in crate::dimensionless::Groups::of(scene).report(scene.fluid.viscosity) {
-            self.debug(&line);
-        }
-        self.run.values.outputs = Some(simulation.diagnostics());
-        self.run.simulation = Some(simulation);
         self.phase = StepComplete;
         self.write_snapshot_if_due()
     }
@@ -253,7 +251,7 @@ impl Instance {
 
     /// FMU time: the start time plus the simulated time.
     pub fn time(&self) -> f64 {
-        self.run.start_time + self.run.simulation.as_ref().map_or(0.0, Simulation::time)
+        self.run.start_time + self.run.model.time()
     }
 
     pub fn terminated(&self) -> bool {
@@ -267,12 +265,13 @@ impl Instance {
             .map(|&r| {
                 let variable = self.variable(function, r)?;
                 let value = match variable.access {
-                    Access::Real { get, .. } => Value::Real(get(&self.run.values)),
-                    Access::Integer { get, .. } => Value::Integer(get(&self.run.values)),
-                    Access::Boolean { get, .. } => Value::Boolean(get(&self.run.values)),
-                    Access::String { get, .. } => Value::String(get(&self.run.values)),
+                    Access::Real { get, .. } => Value::Real(get(&self.run.model.values)),
+                    Access::Integer { get, .. } => Value::Integer(get(&self.run.model.values)),
+                    Access::Boolean { get, .. } => Value::Boolean(get(&self.run.model.values)),
+                    Access::String { get, .. } => Value::String(get(&self.run.model.values)),
                 };
-                extract(value).ok_or_else(|| self.error(&format!("{function}: {} is a {}", variable.name, variable.type_name())))
+                extract(value)
+                    .ok_or_else(|| self.error(&format!("{function}: {} is a {}", variable.name, variable.type_name())))
             })
             .collect()
     }
@@ -301,7 +300,8 @@ impl Instance {
     }
 
     fn variable(&self, function: &str, value_reference: u32) -> Result<&'static Variable, Status> {
-        variables::by_value_reference(value_reference).ok_or_else(|| self.error(&format!("{function}: no variable has value reference {value_reference}")))
+        variables::by_value_reference(value_reference)
+            .ok_or_else(|| self.error(&format!("{function}: no variable has value reference {value_reference}")))
     }
 
     fn set_one(&mut self, function: &str, variable: &Variable, value: Value) -> Result<(), Status> {
@@ -309,7 +309,9 @@ impl Instance {
         match variable.causality {
             Causality::Output => return Err(self.error(&format!("{function}: {name} is an output"))),
             Causality::Parameter if self.phase == StepComplete => {
-                return Err(self.error(&format!("{function}: {name} is a fixed parameter; it can be set only before fmi2ExitInitializationMode")));
+                return Err(self.error(&format!(
+                    "{function}: {name} is a fixed parameter; it can be set only before fmi2ExitInitializationMode"
+                )));
             }
             _ => {}
         }
@@ -320,11 +322,16 @@ impl Instance {
         };
         if let Some(x) = number {
             // Written so that NaN fails the bounds too.
-            if variable.min.is_some_and(|min| !(x >= min)) || variable.max.is_some_and(|max| !(x <= max)) {
-                return Err(self.error(&format!("{function}: {name} = {x} is outside [{}, {}]", variable.min.unwrap_or(f64::NEG_INFINITY), variable.max.unwrap_or(f64::INFINITY))));
+            let (min, max) = variable.range();
+            if min.is_some_and(|min| !(x >= min)) || max.is_some_and(|max| !(x <= max)) {
+                return Err(self.error(&format!(
+                    "{function}: {name} = {x} is outside [{}, {}]",
+                    min.unwrap_or(f64::NEG_INFINITY),
+                    max.unwrap_or(f64::INFINITY)
+                )));
             }
         }
-        let values = &mut self.run.values;
+        let values = &mut self.run.model.values;
         match (variable.access, value) {
             (Access::Real { set: Some(set), .. }, Value::Real(x)) => set(values, x),
             (Access::Integer { set: Some(set), .. }, Value::Integer(x)) => set(values, x),
@@ -342,11 +349,16 @@ impl Instance {
             return status;
         }
         for ((&r, &order), &value) in refs.iter().zip(orders).zip(values) {
-            let input = variables::VARIABLES.iter().filter(|v| v.causality == Causality::Input).position(|v| v.value_reference == r);
+            let input = variables::VARIABLES
+                .iter()
+                .filter(|v| v.causality == Causality::Input)
+                .position(|v| v.value_reference == r);
             match input {
                 None => return self.error(&format!("{FUNCTION}: value reference {r} is not an input")),
-                Some(_) if order != 1 => return self.error(&format!("{FUNCTION}: derivative order {order} is not supported; inputs are interpolated linearly (order 1)")),
-                Some(i) => self.run.input_derivatives[i] = value,
+                Some(_) if order != 1 => return self.error(&format!(
+                    "{FUNCTION}: derivative order {order} is not supported; inputs are interpolated linearly (order 1)"
+                )),
+                Some(i) => self.run.model.input_derivatives[i] = value,
             }
         }
         Status::Ok
@@ -368,52 +380,30 @@ impl Instance {
         if let Some(stop) = self.run.stop_time.filter(|stop| t + h - stop > TIME_TOLERANCE * stop.abs().max(1.0)) {
             return self.error(&format!("fmi2DoStep: the step to {} s passes stopTime = {stop} s", t + h));
         }
-        let Run { values, input_derivatives, start_time, simulation, .. } = &mut self.run;
-        let simulation = simulation.as_mut().expect("a simulation exists from ExitInitializationMode on");
-        let (a0, rate, t0) = (Vector3::from(values.acceleration), Vector3::from(*input_derivatives), simulation.time());
-        let kinematics = move |s: f64| TankKinematics { acceleration: a0 + rate * (s - t0) };
-        let steps_before = simulation.steps();
-        let result = simulation.advance_to(t + h - *start_time, &kinematics);
-        let diagnostics = simulation.diagnostics();
-        *input_derivatives = [0.0; 3];
-        self.debug(&format!(
-            "step to t = {} s: {} internal steps (total {}), last dt = {:.3e} s ({}), max |rho/rho0 - 1| = {:.2e}",
-            self.time(),
-            diagnostics.steps - steps_before,
-            diagnostics.steps,
-            diagnostics.dt,
-            diagnostics.dt_limit,
-            diagnostics.max_density_deviation
-        ));
-        self.run.values.outputs = Some(diagnostics);
+        let start_time = self.run.start_time;
+        let (line, result) = self.run.model.step(t + h - start_time, start_time);
+        self.debug(&line);
         match result {
             Ok(()) => self.write_snapshot_if_due(),
             Err(e) => {
                 self.phase = StepFailed;
                 self.run.terminated = true;
-                self.log(Status::Discard, Category::StatusError, &format!("fmi2DoStep: {e}; the simulation ends here (fmi2Terminated)"));
+                self.log(
+                    Status::Discard,
+                    Category::StatusError,
+                    &format!("fmi2DoStep: {e}; the simulation ends here (fmi2Terminated)"),
+                );
                 Status::Discard
             }
         }
     }
 
-    /// Writes `particles_NNNNNN.vtp` when a multiple of output.vtk_interval has been reached.
+    /// Writes the particle snapshot when one is due; a failure is a warning.
     fn write_snapshot_if_due(&mut self) -> Status {
-        let (folder, interval) = (&self.run.values.vtk_folder, self.run.values.scene.output.vtk_interval);
-        let Some(simulation) = self.run.simulation.as_ref().filter(|_| !folder.is_empty() && interval > 0.0) else {
-            return Status::Ok;
-        };
-        let k = (simulation.time() / interval + TIME_TOLERANCE).floor() as u64;
-        if self.run.vtk_written.is_some_and(|written| written >= k) {
-            return Status::Ok;
-        }
-        let path = PathBuf::from(folder).join(format!("particles_{k:06}.vtp"));
-        let written = std::fs::create_dir_all(folder).and_then(|()| simulation.write_vtk(&path));
-        self.run.vtk_written = Some(k);
-        match written {
+        match self.run.model.write_snapshot_if_due() {
             Ok(()) => Status::Ok,
-            Err(e) => {
-                self.log(Status::Warning, Category::StatusWarning, &format!("cannot write the particle snapshot {}: {e}", path.display()));
+            Err(reason) => {
+                self.log(Status::Warning, Category::StatusWarning, &reason);
                 Status::Warning
             }
         }
@@ -421,16 +411,15 @@ impl Instance {
 
     pub fn get_state(&self) -> Result<FmuState, Status> {
         self.allowed("fmi2GetFMUstate", INITIALIZED)?;
-        let run = &self.run;
-        let simulation = run.simulation.as_ref().expect("a simulation exists once initialized");
+        let (run, values) = (&self.run, &self.run.model.values);
         Ok(FmuState {
             guid: GUID.to_owned(),
-            scene: run.values.scene.to_toml_string(),
-            vtk_folder: run.values.vtk_folder.clone(),
-            acceleration: run.values.acceleration,
+            scene: values.scene.to_toml_string(),
+            vtk_folder: values.vtk_folder.clone(),
+            acceleration: values.acceleration,
             start_time: run.start_time,
             stop_time: run.stop_time,
-            snapshot: simulation.snapshot(),
+            snapshot: run.model.snapshot(),
         })
     }
 
@@ -441,27 +430,15 @@ impl Instance {
         if let Err(status) = self.allowed(FUNCTION, INITIALIZED) {
             return status;
         }
-        let scene = match Scene::from_toml_str(&state.scene) {
-            Ok(scene) => scene,
-            Err(e) => return self.error(&format!("{FUNCTION}: the saved parameters are invalid: {e}")),
-        };
+        if let Err(reason) =
+            self.run.model.restore(&state.scene, &state.vtk_folder, state.acceleration, &state.snapshot)
+        {
+            return self.error(&format!("{FUNCTION}: {reason}"));
+        }
         let run = &mut self.run;
-        if run.values.scene != scene {
-            match Simulation::new(&scene, TankKinematics::default()) {
-                Ok(simulation) => run.simulation = Some(simulation),
-                Err(e) => return self.error(&format!("{FUNCTION}: {e}")),
-            }
-        }
-        let simulation = run.simulation.as_mut().expect("a simulation exists once initialized");
-        if let Err(e) = simulation.restore(&state.snapshot) {
-            return self.error(&format!("{FUNCTION}: {e}"));
-        }
-        run.values = Values { scene, vtk_folder: state.vtk_folder.clone(), acceleration: state.acceleration, outputs: Some(simulation.diagnostics()) };
-        run.input_derivatives = [0.0; 3];
         run.start_time = state.start_time;
         run.stop_time = state.stop_time;
         run.terminated = false;
-        run.vtk_written = None;
         self.phase = StepComplete;
         Status::Ok
     }
@@ -478,7 +455,11 @@ impl Instance {
 
     /// Logs that a status kind is not available and returns fmi2Discard (FMI 2.0 sec. 4.2.3).
     pub fn status_unavailable(&self, function: &str, kind: i32) -> Status {
-        self.log(Status::Discard, Category::StatusError, &format!("{function}: status kind {kind} is not available; steps are never asynchronous"));
+        self.log(
+            Status::Discard,
+            Category::StatusError,
+            &format!("{function}: status kind {kind} is not available; steps are never asynchronous"),
+        );
         Status::Discard
     }
 }
@@ -511,19 +492,10 @@ pub fn resource_folder(uri: &str) -> Result<PathBuf, String> {
         }
         None => rest,
     };
-    let decoded = percent_encoding::percent_decode_str(path).decode_utf8().map_err(|_| format!("{uri:?} is not UTF-8 once decoded"))?;
+    let decoded = percent_encoding::percent_decode_str(path)
+        .decode_utf8()
+        .map_err(|_| format!("{uri:?} is not UTF-8 once decoded"))?;
     Ok(PathBuf::from(decoded.as_ref()))
-}
-
-/// A validation error with the scene field replaced by the FMI variable that sets it.
-fn describe_scene_error(error: &SceneError) -> String {
-    match error {
-        SceneError::Invalid { field, value, rule } => match variables::name_of_scene_field(field) {
-            Some(name) => format!("{name} = {value}: {rule}"),
-            None => format!("(scene field {field}, fixed in the FMU) = {value}: {rule}"),
-        },
-        other => other.to_string(),
-    }
 }
 
 #[cfg(test)]
@@ -537,13 +509,5 @@ mod tests {
         assert_eq!(resource_folder("file://localhost/tmp/x").unwrap(), PathBuf::from("/tmp/x"));
         assert!(resource_folder("http://example.org/x").is_err());
         assert!(resource_folder("file://server/x").is_err());
-    }
-
-    #[test]
-    fn scene_errors_name_the_fmi_variable() {
-        let mut scene = Scene::default();
-        scene.motion = crate::scene::Motion::FreeDecay { amplitude: 1.0 };
-        let message = describe_scene_error(&scene.validate().unwrap_err());
-        assert!(message.starts_with("motion.free_decay_amplitude = 1: "), "{message}");
     }
 }

@@ -2,8 +2,8 @@
 //!
 //! The FMI layer drives a `Simulation` of a `Scene` and reads its `Diagnostics`; it knows
 //! nothing of the SPH scheme. `variables` is the one table of the FMU's variables, from which
-//! `model_description` and `documentation` are written; `instance` is the state machine and
-//! the stepping, safe Rust; `exports` is the C boundary, the only place with `unsafe`;
+//! `model_description` and `documentation` are written; `model` is what SloshingTank does at
+//! initialisation and per step; `instance` is the generic state machine around it, safe Rust; `exports` is the C boundary, the only place with `unsafe`;
 //! `package` zips the FMU.
 
 pub mod c_types;
@@ -11,6 +11,7 @@ pub mod documentation;
 pub mod exports;
 pub mod fmu_state;
 pub mod instance;
+pub mod model;
 pub mod model_description;
 pub mod package;
 pub mod variables;

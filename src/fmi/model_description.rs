@@ -90,8 +90,9 @@ fn scalar_variable(xml: &mut String, index: usize, v: &Variable) {
         }
     };
     add("unit", v.unit.map(str::to_owned));
-    add("min", v.min.map(|x| x.to_string()));
-    add("max", v.max.map(|x| x.to_string()));
+    let (min, max) = v.range();
+    add("min", min.map(|x| x.to_string()));
+    add("max", max.map(|x| x.to_string()));
     add("start", v.start());
     let _ = writeln!(xml, "      <{}{attributes}/>", v.type_name());
     xml.push_str("    </ScalarVariable>\n");
@@ -99,7 +100,8 @@ fn scalar_variable(xml: &mut String, index: usize, v: &Variable) {
 
 /// Every output is an output and an initial unknown (all are calculated at initialisation).
 fn model_structure(xml: &mut String) {
-    let outputs: Vec<usize> = VARIABLES.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| i + 1).collect();
+    let outputs: Vec<usize> =
+        VARIABLES.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| i + 1).collect();
     xml.push_str("  <ModelStructure>\n");
     for element in ["Outputs", "InitialUnknowns"] {
         let _ = writeln!(xml, "    <{element}>");

@@ -7,7 +7,9 @@ use std::path::{Path, PathBuf};
 
 #[derive(Debug, thiserror::Error)]
 pub enum PackageError {
-    #[error("cannot find the FMU library {0}: build it with `cargo build --release` (the cdylib is built next to the slosh executable)")]
+    #[error(
+        "cannot find the FMU library {0}: build it with `cargo build --release` (the cdylib is built next to the slosh executable)"
+    )]
     MissingLibrary(PathBuf),
     #[error("cannot write {path}: {source}")]
     Io { path: PathBuf, source: std::io::Error },
@@ -17,7 +19,8 @@ pub enum PackageError {
 
 /// The cdylib cargo builds beside the running executable (target/release/libslosh.so).
 pub fn library_next_to_executable() -> Result<PathBuf, PackageError> {
-    let exe = std::env::current_exe().map_err(|source| PackageError::Io { path: PathBuf::from("the slosh executable"), source })?;
+    let exe = std::env::current_exe()
+        .map_err(|source| PackageError::Io { path: PathBuf::from("the slosh executable"), source })?;
     let library = exe.with_file_name("libslosh.so");
     if library.is_file() { Ok(library) } else { Err(PackageError::MissingLibrary(library)) }
 }
@@ -41,7 +44,9 @@ pub fn write_fmu(out: &Path, library: &Path) -> Result<(), PackageError> {
         ("documentation/index.html".to_owned(), documentation::index_html().into_bytes()),
     ];
     for (name, bytes) in entries {
-        let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
+        let options = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated)
+            .unix_permissions(0o644);
         zip.start_file(name, options).map_err(zip_error)?;
         zip.write_all(&bytes).map_err(io(out))?;
     }

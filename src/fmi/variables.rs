@@ -1,7 +1,8 @@
 //! The one table of the FMU's variables: the model description, the documentation and the
 //! get/set functions are all generated from it.
 
-use crate::diagnostics::Diagnostics;
+use crate::run::diagnostics::Diagnostics;
+use crate::scene::bounds;
 use crate::scene::{Motion, Scene, SurfaceTensionModel, Switch};
 
 /// Everything a variable can be bound to: the scene (parameters), the VTK folder, the inputs
@@ -53,8 +54,8 @@ pub struct Variable {
     pub causality: Causality,
     pub variability: Variability,
     pub unit: Option<&'static str>,
-    pub min: Option<f64>,
-    pub max: Option<f64>,
+    /// The range of an enumeration's codes; a scene field's range is in `scene::bounds`.
+    pub codes: Option<(f64, f64)>,
     pub description: &'static str,
     /// The `Scene::validate` field name when it differs from `name`.
     pub scene_field: Option<&'static str>,
@@ -85,6 +86,16 @@ impl Variable {
         })
     }
 
+    /// (min, max): the scene's bound of the field it sets (scene::bounds, whose upper limits
+    /// that depend on the tank are left to initialisation), or an enumeration's codes.
+    pub fn range(&self) -> (Option<f64>, Option<f64>) {
+        match (bounds::of(self.scene_field.unwrap_or(self.name)), self.codes) {
+            (Some(bound), _) if self.causality == Causality::Parameter => (Some(bound.lower), bound.fixed_upper()),
+            (_, Some((min, max))) => (Some(min), Some(max)),
+            _ => (None, None),
+        }
+    }
+
     pub fn type_name(&self) -> &'static str {
         match self.access {
             Access::Real { .. } => "Real",
@@ -96,17 +107,77 @@ impl Variable {
 }
 
 /// A fixed parameter.
-const fn parameter(name: &'static str, value_reference: u32, unit: Option<&'static str>, min: Option<f64>, max: Option<f64>, description: &'static str, access: Access) -> Variable {
-    Variable { name, value_reference, causality: Causality::Parameter, variability: Variability::Fixed, unit, min, max, description, scene_field: None, access }
+const fn parameter(
+    name: &'static str,
+    value_reference: u32,
+    unit: Option<&'static str>,
+    description: &'static str,
+    access: Access,
+) -> Variable {
+    Variable {
+        name,
+        value_reference,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit,
+        codes: None,
+        description,
+        scene_field: None,
+        access,
+    }
 }
 
-const fn input(name: &'static str, value_reference: u32, unit: &'static str, description: &'static str, access: Access) -> Variable {
-    Variable { name, value_reference, causality: Causality::Input, variability: Variability::Continuous, unit: Some(unit), min: None, max: None, description, scene_field: None, access }
+/// A fixed Integer parameter that encodes one of `count` choices as 0 to count - 1.
+const fn enumeration(
+    name: &'static str,
+    value_reference: u32,
+    count: u8,
+    description: &'static str,
+    access: Access,
+) -> Variable {
+    Variable { codes: Some((0.0, (count - 1) as f64)), ..parameter(name, value_reference, None, description, access) }
 }
 
-const fn output(name: &'static str, value_reference: u32, unit: Option<&'static str>, description: &'static str, access: Access) -> Variable {
-    let variability = if matches!(access, Access::Real { .. }) { Variability::Continuous } else { Variability::Discrete };
-    Variable { name, value_reference, causality: Causality::Output, variability, unit, min: None, max: None, description, scene_field: None, access }
+const fn input(
+    name: &'static str,
+    value_reference: u32,
+    unit: &'static str,
+    description: &'static str,
+    access: Access,
+) -> Variable {
+    Variable {
+        name,
+        value_reference,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        unit: Some(unit),
+        codes: None,
+        description,
+        scene_field: None,
+        access,
+    }
+}
+
+const fn output(
+    name: &'static str,
+    value_reference: u32,
+    unit: Option<&'static str>,
+    description: &'static str,
+    access: Access,
+) -> Variable {
+    let variability =
+        if matches!(access, Access::Real { .. }) { Variability::Continuous } else { Variability::Discrete };
+    Variable {
+        name,
+        value_reference,
+        causality: Causality::Output,
+        variability,
+        unit,
+        codes: None,
+        description,
+        scene_field: None,
+        access,
+    }
 }
 
 /// Read-write access to a place in `Values` of type f64, i32-convertible or bool.
@@ -123,105 +194,283 @@ macro_rules! real_output {
 
 const M: Option<&str> = Some("m");
 const NO_UNIT: Option<&str> = None;
-const ZERO: Option<f64> = Some(0.0);
 
 pub static VARIABLES: &[Variable] = &[
-    parameter("dimension", 1, NO_UNIT, Some(2.0), Some(3.0), "2: a vertical x-z slice (forces per unit width times tank.width); 3: the full tank", Access::Integer {
-        get: |v| v.scene.dimension as i32,
-        // The table's min/max has been checked before a setter runs, so x is 2 or 3.
-        set: Some(|v, x| v.scene.dimension = x as usize),
-    }),
-    parameter("tank.length", 2, M, ZERO, None, "inner length of the tank along x", real!(scene.tank.length)),
-    parameter("tank.width", 3, M, ZERO, None, "inner breadth along y (in 2D the width the per-width forces are scaled by)", real!(scene.tank.width)),
-    parameter("tank.height", 4, M, ZERO, None, "inner height along z", real!(scene.tank.height)),
-    parameter("fill.height", 5, M, ZERO, None, "still liquid depth", real!(scene.fill.height)),
-    parameter("fluid.density", 6, Some("kg/m3"), ZERO, None, "liquid density rho0", real!(scene.fluid.density)),
-    parameter("fluid.viscosity", 7, Some("m2/s"), ZERO, Some(1.0), "kinematic viscosity nu", real!(scene.fluid.viscosity)),
-    parameter("fluid.sound_speed", 8, Some("m/s"), ZERO, None, "artificial sound speed c0; 0 = the Mach rule c0 = fluid.mach_factor sqrt(g fill.height)", Access::Real {
-        get: |v| v.scene.fluid.sound_speed.unwrap_or(0.0),
-        set: Some(|v, x| v.scene.fluid.sound_speed = (x != 0.0).then_some(x)),
-    }),
-    parameter("fluid.mach_factor", 9, NO_UNIT, ZERO, None, "c0 over the largest expected liquid speed (Mach rule)", real!(scene.fluid.mach_factor)),
-    parameter("numerics.dx", 10, M, ZERO, None, "initial particle spacing", real!(scene.numerics.dx)),
-    parameter("numerics.h_over_dx", 11, NO_UNIT, Some(1.0), Some(3.0), "smoothing length over particle spacing", real!(scene.numerics.h_over_dx)),
-    parameter("numerics.delta", 12, NO_UNIT, ZERO, Some(1.0), "delta-SPH density diffusion coefficient (0 = off)", real!(scene.numerics.delta)),
-    parameter("numerics.alpha", 13, NO_UNIT, ZERO, Some(10.0), "Monaghan artificial viscosity coefficient", real!(scene.numerics.alpha)),
-    parameter("numerics.threads", 14, NO_UNIT, ZERO, None, "worker threads of this instance; 0 = every core", Access::Integer {
-        get: |v| v.scene.numerics.threads as i32,
-        // min = 0 has been checked before a setter runs.
-        set: Some(|v, x| v.scene.numerics.threads = x as usize),
-    }),
-    parameter("physics.pressure", 15, NO_UNIT, None, None, "pressure gradient term", boolean!(scene.physics.pressure)),
-    parameter("physics.artificial_viscosity", 16, NO_UNIT, None, None, "artificial viscosity term", boolean!(scene.physics.artificial_viscosity)),
-    parameter("physics.laminar_viscosity", 17, NO_UNIT, ZERO, Some(2.0), "laminar viscosity term: 0 off, 1 on, 2 auto (on where the Stokes layers damp the first mode by 0.1 % or more)", Access::Integer {
-        get: |v| match v.scene.physics.laminar_viscosity {
-            Switch::Off => 0,
-            Switch::On => 1,
-            Switch::Auto => 2,
+    parameter(
+        "dimension",
+        1,
+        NO_UNIT,
+        "2: a vertical x-z slice (forces per unit width times tank.width); 3: the full tank",
+        Access::Integer {
+            get: |v| v.scene.dimension as i32,
+            // The table's min/max has been checked before a setter runs, so x is 2 or 3.
+            set: Some(|v, x| v.scene.dimension = x as usize),
         },
-        // The table's min/max has been checked before a setter runs, so x is 0 to 2.
-        set: Some(|v, x| v.scene.physics.laminar_viscosity = [Switch::Off, Switch::On, Switch::Auto][x as usize]),
-    }),
-    parameter("physics.body_force", 18, NO_UNIT, None, None, "gravity and the tank's inertial force", boolean!(scene.physics.body_force)),
-    parameter("output.vtk_folder", 19, NO_UNIT, None, None, "folder for ParaView particle snapshots particles_NNNNNN.vtp, NNNNNN = t / output.vtk_interval; empty = none", Access::String {
-        get: |v| &v.vtk_folder,
-        set: Some(|v, x| v.vtk_folder = x.to_owned()),
-    }),
-    parameter("output.vtk_interval", 20, Some("s"), ZERO, None, "time between particle snapshots; 0 = none", real!(scene.output.vtk_interval)),
+    ),
+    parameter("tank.length", 2, M, "inner length of the tank along x", real!(scene.tank.length)),
+    parameter(
+        "tank.width",
+        3,
+        M,
+        "inner breadth along y (in 2D the width the per-width forces are scaled by)",
+        real!(scene.tank.width),
+    ),
+    parameter("tank.height", 4, M, "inner height along z", real!(scene.tank.height)),
+    parameter("fill.height", 5, M, "still liquid depth", real!(scene.fill.height)),
+    parameter("fluid.density", 6, Some("kg/m3"), "liquid density rho0", real!(scene.fluid.density)),
+    parameter("fluid.viscosity", 7, Some("m2/s"), "kinematic viscosity nu", real!(scene.fluid.viscosity)),
+    parameter(
+        "fluid.sound_speed",
+        8,
+        Some("m/s"),
+        "artificial sound speed c0; 0 = the Mach rule c0 = fluid.mach_factor sqrt(g fill.height)",
+        Access::Real {
+            get: |v| v.scene.fluid.sound_speed.unwrap_or(0.0),
+            set: Some(|v, x| v.scene.fluid.sound_speed = (x != 0.0).then_some(x)),
+        },
+    ),
+    parameter(
+        "fluid.mach_factor",
+        9,
+        NO_UNIT,
+        "c0 over the largest expected liquid speed (Mach rule)",
+        real!(scene.fluid.mach_factor),
+    ),
+    parameter("numerics.dx", 10, M, "initial particle spacing", real!(scene.numerics.dx)),
+    parameter(
+        "numerics.h_over_dx",
+        11,
+        NO_UNIT,
+        "smoothing length over particle spacing",
+        real!(scene.numerics.h_over_dx),
+    ),
+    parameter(
+        "numerics.delta",
+        12,
+        NO_UNIT,
+        "delta-SPH density diffusion coefficient (0 = off)",
+        real!(scene.numerics.delta),
+    ),
+    parameter("numerics.alpha", 13, NO_UNIT, "Monaghan artificial viscosity coefficient", real!(scene.numerics.alpha)),
+    parameter(
+        "numerics.threads",
+        14,
+        NO_UNIT,
+        "worker threads of this instance; 0 = every core",
+        Access::Integer {
+            get: |v| v.scene.numerics.threads as i32,
+            // min = 0 has been checked before a setter runs.
+            set: Some(|v, x| v.scene.numerics.threads = x as usize),
+        },
+    ),
+    parameter("physics.pressure", 15, NO_UNIT, "pressure gradient term", boolean!(scene.physics.pressure)),
+    parameter(
+        "physics.artificial_viscosity",
+        16,
+        NO_UNIT,
+        "artificial viscosity term",
+        boolean!(scene.physics.artificial_viscosity),
+    ),
+    enumeration(
+        "physics.laminar_viscosity",
+        17,
+        3,
+        "laminar viscosity term: 0 off, 1 on, 2 auto (on where the Stokes layers damp the first mode by 0.1 % or more)",
+        Access::Integer {
+            get: |v| match v.scene.physics.laminar_viscosity {
+                Switch::Off => 0,
+                Switch::On => 1,
+                Switch::Auto => 2,
+            },
+            // The table's min/max has been checked before a setter runs, so x is 0 to 2.
+            set: Some(|v, x| v.scene.physics.laminar_viscosity = [Switch::Off, Switch::On, Switch::Auto][x as usize]),
+        },
+    ),
+    parameter(
+        "physics.body_force",
+        18,
+        NO_UNIT,
+        "gravity and the tank's inertial force",
+        boolean!(scene.physics.body_force),
+    ),
+    parameter(
+        "output.vtk_folder",
+        19,
+        NO_UNIT,
+        "folder for ParaView particle snapshots particles_NNNNNN.vtp, NNNNNN = t / output.vtk_interval; empty = none",
+        Access::String { get: |v| &v.vtk_folder, set: Some(|v, x| v.vtk_folder = x.to_owned()) },
+    ),
+    parameter(
+        "output.vtk_interval",
+        20,
+        Some("s"),
+        "time between particle snapshots; 0 = none",
+        real!(scene.output.vtk_interval),
+    ),
     Variable {
         scene_field: Some("motion.amplitude"),
-        ..parameter("motion.free_decay_amplitude", 21, M, None, None, "initial free-surface tilt eta = A cos(pi x / tank.length) of a free-decay test; 0 = liquid at rest", Access::Real {
-            get: |v| match v.scene.motion {
-                Motion::FreeDecay { amplitude } => amplitude,
-                _ => 0.0,
+        ..parameter(
+            "motion.free_decay_amplitude",
+            21,
+            M,
+            "initial free-surface tilt eta = A cos(pi x / tank.length) of a free-decay test; 0 = liquid at rest",
+            Access::Real {
+                get: |v| match v.scene.motion {
+                    Motion::FreeDecay { amplitude } => amplitude,
+                    _ => 0.0,
+                },
+                set: Some(|v, x| {
+                    v.scene.motion = if x == 0.0 { Motion::None } else { Motion::FreeDecay { amplitude: x } }
+                }),
             },
-            set: Some(|v, x| v.scene.motion = if x == 0.0 { Motion::None } else { Motion::FreeDecay { amplitude: x } }),
-        })
+        )
     },
-    parameter("surface_tension.model", 22, NO_UNIT, ZERO, Some(4.0), "surface-tension model: 0 none, 1 CSF with contact angle (seed eqs. 25-36), 2 pairwise force (eq. 39), 3 CSF in divergence form (eq. 40), 4 auto (CSF below Bond 1e3, none above)", Access::Integer {
-        get: |v| match v.scene.surface_tension.model {
-            SurfaceTensionModel::None => 0,
-            SurfaceTensionModel::Csf => 1,
-            SurfaceTensionModel::Pairwise => 2,
-            SurfaceTensionModel::CsfDivergence => 3,
-            SurfaceTensionModel::Auto => 4,
+    enumeration(
+        "surface_tension.model",
+        22,
+        5,
+        "surface-tension model: 0 none, 1 CSF with contact angle (formulation eqs. 25-36), 2 pairwise force (eq. 39), 3 CSF in divergence form (eq. 40), 4 auto (CSF below Bond 1e3, none above)",
+        Access::Integer {
+            get: |v| match v.scene.surface_tension.model {
+                SurfaceTensionModel::None => 0,
+                SurfaceTensionModel::Csf => 1,
+                SurfaceTensionModel::Pairwise => 2,
+                SurfaceTensionModel::CsfDivergence => 3,
+                SurfaceTensionModel::Auto => 4,
+            },
+            // The table's min/max has been checked before a setter runs, so x is 0 to 4.
+            set: Some(|v, x| {
+                v.scene.surface_tension.model = [
+                    SurfaceTensionModel::None,
+                    SurfaceTensionModel::Csf,
+                    SurfaceTensionModel::Pairwise,
+                    SurfaceTensionModel::CsfDivergence,
+                    SurfaceTensionModel::Auto,
+                ][x as usize]
+            }),
         },
-        // The table's min/max has been checked before a setter runs, so x is 0 to 4.
-        set: Some(|v, x| {
-            v.scene.surface_tension.model = [SurfaceTensionModel::None, SurfaceTensionModel::Csf, SurfaceTensionModel::Pairwise, SurfaceTensionModel::CsfDivergence, SurfaceTensionModel::Auto][x as usize]
-        }),
-    }),
-    parameter("surface_tension.sigma", 23, Some("N/m"), ZERO, Some(10.0), "surface tension sigma", real!(scene.surface_tension.sigma)),
-    parameter("surface_tension.contact_angle", 24, NO_UNIT, ZERO, Some(180.0), "static contact angle on the walls, through the liquid, in degrees", real!(scene.surface_tension.contact_angle)),
-    parameter("surface_tension.surface_threshold", 25, NO_UNIT, Some(0.05), Some(1.0), "a particle is on the free surface when the smallest eigenvalue of B_i is at or below this", real!(scene.surface_tension.surface_threshold)),
-    parameter("surface_tension.fluid_strength", 26, NO_UNIT, ZERO, None, "pairwise fluid-fluid strength s_ff (N in 3D, N/m in 2D); 0 = calibrated from sigma on the lattice", Access::Real {
-        get: |v| v.scene.surface_tension.fluid_strength.unwrap_or(0.0),
-        set: Some(|v, x| v.scene.surface_tension.fluid_strength = (x != 0.0).then_some(x)),
-    }),
-    parameter("surface_tension.wall_strength", 27, NO_UNIT, ZERO, None, "pairwise fluid-wall strength s_fw; 0 = s_ff (1 + cos theta) / 2 (Young)", Access::Real {
-        get: |v| v.scene.surface_tension.wall_strength.unwrap_or(0.0),
-        set: Some(|v, x| v.scene.surface_tension.wall_strength = (x != 0.0).then_some(x)),
-    }),
+    ),
+    parameter("surface_tension.sigma", 23, Some("N/m"), "surface tension sigma", real!(scene.surface_tension.sigma)),
+    parameter(
+        "surface_tension.contact_angle",
+        24,
+        NO_UNIT,
+        "static contact angle on the walls, through the liquid, in degrees",
+        real!(scene.surface_tension.contact_angle),
+    ),
+    parameter(
+        "surface_tension.surface_threshold",
+        25,
+        NO_UNIT,
+        "a particle is on the free surface when the smallest eigenvalue of B_i is at or below this",
+        real!(scene.surface_tension.surface_threshold),
+    ),
+    parameter(
+        "surface_tension.fluid_strength",
+        26,
+        NO_UNIT,
+        "pairwise fluid-fluid strength s_ff (N in 3D, N/m in 2D); 0 = calibrated from sigma on the lattice",
+        Access::Real {
+            get: |v| v.scene.surface_tension.fluid_strength.unwrap_or(0.0),
+            set: Some(|v, x| v.scene.surface_tension.fluid_strength = (x != 0.0).then_some(x)),
+        },
+    ),
+    parameter(
+        "surface_tension.wall_strength",
+        27,
+        NO_UNIT,
+        "pairwise fluid-wall strength s_fw; 0 = s_ff (1 + cos theta) / 2 (Young)",
+        Access::Real {
+            get: |v| v.scene.surface_tension.wall_strength.unwrap_or(0.0),
+            set: Some(|v, x| v.scene.surface_tension.wall_strength = (x != 0.0).then_some(x)),
+        },
+    ),
     input("tank.acceleration.x", 100, "m/s2", "tank acceleration along x (tank axes)", real!(acceleration[0])),
-    input("tank.acceleration.y", 101, "m/s2", "tank acceleration along y (tank axes; no effect in 2D)", real!(acceleration[1])),
+    input(
+        "tank.acceleration.y",
+        101,
+        "m/s2",
+        "tank acceleration along y (tank axes; no effect in 2D)",
+        real!(acceleration[1]),
+    ),
     input("tank.acceleration.z", 102, "m/s2", "tank acceleration along z, up (tank axes)", real!(acceleration[2])),
     output("force.x", 200, Some("N"), "total force of the liquid on the tank along x", real_output!(force.x)),
     output("force.y", 201, Some("N"), "total force of the liquid on the tank along y", real_output!(force.y)),
     output("force.z", 202, Some("N"), "total force of the liquid on the tank along z", real_output!(force.z)),
-    output("sloshing_force.x", 203, Some("N"), "force.x minus that of the liquid frozen rigid, m (g - a)", real_output!(sloshing_force.x)),
-    output("sloshing_force.y", 204, Some("N"), "force.y minus that of the liquid frozen rigid", real_output!(sloshing_force.y)),
-    output("sloshing_force.z", 205, Some("N"), "force.z minus that of the liquid frozen rigid", real_output!(sloshing_force.z)),
-    output("moment.x", 206, Some("N.m"), "moment of the liquid's force about the tank origin, x", real_output!(moment.x)),
-    output("moment.y", 207, Some("N.m"), "moment of the liquid's force about the tank origin, y", real_output!(moment.y)),
-    output("moment.z", 208, Some("N.m"), "moment of the liquid's force about the tank origin, z", real_output!(moment.z)),
-    output("kinetic_energy", 209, Some("J"), "kinetic energy of the liquid relative to the tank", real_output!(kinetic_energy)),
-    output("probe_left.elevation", 210, M, "free-surface elevation above the still level 5 % of the length in from the left wall (x = 0)", real_output!(probes[0])),
-    output("probe_right.elevation", 211, M, "free-surface elevation above the still level 5 % of the length in from the right wall", real_output!(probes[1])),
+    output(
+        "sloshing_force.x",
+        203,
+        Some("N"),
+        "force.x minus that of the liquid frozen rigid, m (g - a)",
+        real_output!(sloshing_force.x),
+    ),
+    output(
+        "sloshing_force.y",
+        204,
+        Some("N"),
+        "force.y minus that of the liquid frozen rigid",
+        real_output!(sloshing_force.y),
+    ),
+    output(
+        "sloshing_force.z",
+        205,
+        Some("N"),
+        "force.z minus that of the liquid frozen rigid",
+        real_output!(sloshing_force.z),
+    ),
+    output(
+        "moment.x",
+        206,
+        Some("N.m"),
+        "moment of the liquid's force about the tank origin, x",
+        real_output!(moment.x),
+    ),
+    output(
+        "moment.y",
+        207,
+        Some("N.m"),
+        "moment of the liquid's force about the tank origin, y",
+        real_output!(moment.y),
+    ),
+    output(
+        "moment.z",
+        208,
+        Some("N.m"),
+        "moment of the liquid's force about the tank origin, z",
+        real_output!(moment.z),
+    ),
+    output(
+        "kinetic_energy",
+        209,
+        Some("J"),
+        "kinetic energy of the liquid relative to the tank",
+        real_output!(kinetic_energy),
+    ),
+    output(
+        "probe_left.elevation",
+        210,
+        M,
+        "free-surface elevation above the still level 5 % of the length in from the left wall (x = 0)",
+        real_output!(probes[0]),
+    ),
+    output(
+        "probe_right.elevation",
+        211,
+        M,
+        "free-surface elevation above the still level 5 % of the length in from the right wall",
+        real_output!(probes[1]),
+    ),
     output("solver.dt", 212, Some("s"), "size of the last internal time step", real_output!(dt)),
-    output("solver.steps", 213, NO_UNIT, "internal time steps since the start", Access::Integer {
-        get: |v| v.outputs.as_ref().map_or(0, |d| i32::try_from(d.steps).unwrap_or(i32::MAX)),
-        set: None,
-    }),
+    output(
+        "solver.steps",
+        213,
+        NO_UNIT,
+        "internal time steps since the start",
+        Access::Integer {
+            get: |v| v.outputs.as_ref().map_or(0, |d| i32::try_from(d.steps).unwrap_or(i32::MAX)),
+            set: None,
+        },
+    ),
 ];
 
 pub fn by_value_reference(value_reference: u32) -> Option<&'static Variable> {
@@ -255,7 +504,7 @@ mod tests {
                 }
                 Access::Integer { get, set: Some(set) } => {
                     // the largest value the variable allows, or 3 where it has no maximum
-                    let x = v.max.map_or(3, |max| max as i32);
+                    let x = v.range().1.map_or(3, |max| max as i32);
                     set(&mut values, x);
                     assert_eq!(get(&values), x, "{}", v.name);
                 }

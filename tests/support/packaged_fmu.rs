@@ -16,7 +16,13 @@ pub fn fmu_library() -> PathBuf {
     [&beside_test, &beside_slosh]
         .into_iter()
         .find(|p| p.is_file())
-        .unwrap_or_else(|| panic!("no libslosh.so at {} or {}: run `cargo build --release` first", beside_test.display(), beside_slosh.display()))
+        .unwrap_or_else(|| {
+            panic!(
+                "no libslosh.so at {} or {}: run `cargo build --release` first",
+                beside_test.display(),
+                beside_slosh.display()
+            )
+        })
         .clone()
 }
 

@@ -1,0 +1,163 @@
+//! A packaged SloshingTank.fmu as the tank of `cosim::coupling`, driven through the fmi crate
+//! (rust-fmi 0.8, FMI 2.0 Co-Simulation) as a third-party master drives it: the reference
+//! importer's side of the FMI boundary (examples/oscillator.rs, tests/coupling.rs).
+
+use crate::cosim::coupling::{CoupledTank, CouplingError};
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, FmuState, InstanceCS};
+use fmi::fmi2::schema::ScalarVariableElement;
+use fmi::traits::{FmiImport, FmiStatus};
+use std::path::Path;
+
+/// The instance name, which the fmi crate gives as the `log` target of the FMU's messages.
+pub const INSTANCE_NAME: &str = "tank";
+
+/// The FMU outputs recorded beside the structure's state.
+pub const RECORDED_OUTPUTS: [&str; 6] =
+    ["force.x", "sloshing_force.x", "kinetic_energy", "probe_left.elevation", "probe_right.elevation", "solver.dt"];
+
+pub struct FmuTank {
+    instance: InstanceCS,
+    /// Declared after the instance so that it drops after it: it owns the unpacked FMU.
+    import: Fmi2Import,
+    acceleration: u32,
+    force: u32,
+    outputs: Vec<u32>,
+    saved: Option<FmuState>,
+}
+
+fn tank_error(what: impl std::fmt::Display) -> CouplingError {
+    CouplingError::Tank(what.to_string())
+}
+
+impl FmuTank {
+    /// Unpacks and instantiates the FMU (its errors and discards logged, not its solver's
+    /// progress), sets `parameters` (by name; an Integer variable takes the value rounded), and
+    /// initialises it for a run from t = 0 to `stop_time`.
+    pub fn load(fmu: &Path, parameters: &[(String, f64)], stop_time: f64) -> Result<Self, CouplingError> {
+        let import: Fmi2Import =
+            fmi::import::from_path(fmu).map_err(|e| tank_error(format!("{}: {e}", fmu.display())))?;
+        let mut instance = import
+            .instantiate_cs(INSTANCE_NAME, false, false)
+            .map_err(|e| tank_error(format!("fmi2Instantiate: {e}")))?;
+        for (name, value) in parameters {
+            set_parameter(&import, &mut instance, name, *value)?;
+        }
+        Common::setup_experiment(&mut instance, None, 0.0, Some(stop_time))
+            .map_err(|e| tank_error(format!("fmi2SetupExperiment: {e}")))?;
+        Common::enter_initialization_mode(&mut instance)
+            .map_err(|e| tank_error(format!("fmi2EnterInitializationMode: {e}")))?;
+        Common::exit_initialization_mode(&mut instance)
+            .map_err(|e| tank_error(format!("fmi2ExitInitializationMode: {e}")))?;
+        let vr = |name: &str| value_reference(&import, name);
+        Ok(Self {
+            acceleration: vr("tank.acceleration.x")?,
+            force: vr("force.x")?,
+            outputs: RECORDED_OUTPUTS.iter().map(|name| vr(name)).collect::<Result<_, _>>()?,
+            saved: None,
+            instance,
+            import,
+        })
+    }
+
+    /// The present value of a Real variable, by name.
+    pub fn real(&mut self, name: &str) -> Result<f64, CouplingError> {
+        let vr = value_reference(&self.import, name)?;
+        self.get_real(vr)
+    }
+
+    /// sigma / rho0 when the FMU's surface-tension model is on (surface_tension.model != 0), else 0.
+    /// `auto` counts as on: where it leaves surface tension out, sigma moves omega_1 by < 0.5 %.
+    pub fn sigma_over_rho(&mut self) -> Result<f64, CouplingError> {
+        let vr = value_reference(&self.import, "surface_tension.model")?;
+        let mut model = [0];
+        self.instance.get_integer(&[vr], &mut model).map_err(|e| tank_error(format!("fmi2GetInteger: {e}")))?;
+        Ok(if model[0] == 0 { 0.0 } else { self.real("surface_tension.sigma")? / self.real("fluid.density")? })
+    }
+
+    /// rho0 L W h of the tank's parameters: the liquid mass, which the lattice fill gives exactly.
+    pub fn liquid_mass(&mut self) -> Result<f64, CouplingError> {
+        ["fluid.density", "tank.length", "tank.width", "fill.height"]
+            .iter()
+            .try_fold(1.0, |product, name| Ok(product * self.real(name)?))
+    }
+
+    fn get_real(&mut self, vr: u32) -> Result<f64, CouplingError> {
+        let mut value = [f64::NAN];
+        self.instance.get_real(&[vr], &mut value).map_err(|e| tank_error(format!("fmi2GetReal: {e}")))?;
+        Ok(value[0])
+    }
+}
+
+fn value_reference(import: &Fmi2Import, name: &str) -> Result<u32, CouplingError> {
+    import
+        .model_description()
+        .model_variable_by_name(name)
+        .map(|v| v.value_reference)
+        .map_err(|e| tank_error(format!("{name}: {e}")))
+}
+
+fn set_parameter(import: &Fmi2Import, instance: &mut InstanceCS, name: &str, value: f64) -> Result<(), CouplingError> {
+    let variable = import
+        .model_description()
+        .model_variable_by_name(name)
+        .map_err(|e| tank_error(format!("--param {name}: {e}")))?;
+    let vr = [variable.value_reference];
+    let set = match variable.elem {
+        ScalarVariableElement::Real(_) => instance.set_real(&vr, &[value]),
+        ScalarVariableElement::Integer(_) => instance.set_integer(&vr, &[value.round() as i32]),
+        _ => {
+            return Err(tank_error(format!("--param {name}: only Real and Integer variables take a number")));
+        }
+    };
+    set.map(|_| ()).map_err(|e| tank_error(format!("setting {name} = {value}: {e}")))
+}
+
+impl CoupledTank for FmuTank {
+    fn output_names(&self) -> Vec<String> {
+        RECORDED_OUTPUTS.iter().map(|s| s.to_string()).collect()
+    }
+
+    fn set_acceleration(&mut self, acceleration: f64) -> Result<(), CouplingError> {
+        self.instance
+            .set_real(&[self.acceleration], &[acceleration])
+            .map(|_| ())
+            .map_err(|e| tank_error(format!("fmi2SetReal(tank.acceleration.x): {e}")))
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), CouplingError> {
+        self.instance.do_step(t, h, true).map(|_| ()).map_err(|e| tank_error(format!("fmi2DoStep at t = {t} s: {e}")))
+    }
+
+    fn force(&mut self) -> Result<f64, CouplingError> {
+        self.get_real(self.force)
+    }
+
+    fn outputs(&mut self) -> Result<Vec<f64>, CouplingError> {
+        let mut values = vec![f64::NAN; self.outputs.len()];
+        self.instance.get_real(&self.outputs, &mut values).map_err(|e| tank_error(format!("fmi2GetReal: {e}")))?;
+        Ok(values)
+    }
+
+    fn save_state(&mut self) -> Result<(), CouplingError> {
+        // fmi2GetFMUstate allocates on the first call and overwrites that state afterwards.
+        match &self.saved {
+            Some(state) => self
+                .instance
+                .update_fmu_state(state)
+                .ok()
+                .map(|_| ())
+                .map_err(|e| tank_error(format!("fmi2GetFMUstate: {e}"))),
+            None => {
+                self.saved =
+                    Some(self.instance.get_fmu_state().map_err(|e| tank_error(format!("fmi2GetFMUstate: {e}")))?);
+                Ok(())
+            }
+        }
+    }
+
+    fn restore_state(&mut self) -> Result<(), CouplingError> {
+        let state = self.saved.as_ref().ok_or_else(|| tank_error("no FMU state saved to restore"))?;
+        self.instance.set_fmu_state(state).ok().map(|_| ()).map_err(|e| tank_error(format!("fmi2SetFMUstate: {e}")))
+    }
+}

@@ -1,0 +1,142 @@
+//! SloshingTank, the model: what the FMU does at initialisation, per communication step and
+//! when a state is saved or restored. The generic FMI state machine around it is `instance`.
+
+use super::variables::{self, Values};
+use crate::run::simulation::{Simulation, Snapshot, SolverError, TankKinematics};
+use crate::scene::{Scene, SceneError};
+use nalgebra::Vector3;
+use std::path::PathBuf;
+
+/// Relative tolerance on the communication point and the stop time (jitter of the master's
+/// time arithmetic); the snapshot times take it too.
+pub const TIME_TOLERANCE: f64 = 1e-9;
+
+/// The model's values and its simulation, which exists from initialisation on.
+#[derive(Default)]
+pub struct SloshingTank {
+    pub values: Values,
+    /// d(input)/dt over the coming step, from fmi2SetRealInputDerivatives.
+    pub input_derivatives: [f64; 3],
+    simulation: Option<Simulation>,
+    /// Index k of the last particle snapshot written, at t = k * output.vtk_interval.
+    vtk_written: Option<u64>,
+}
+
+impl SloshingTank {
+    /// Validates the parameters and builds the simulation with the inputs at the start time;
+    /// returns the lines for the solver log, or why the parameters are refused.
+    pub fn initialise(&mut self) -> Result<Vec<String>, String> {
+        let scene = &self.values.scene;
+        scene.validate().map_err(|e| format!("invalid parameter {}", describe_scene_error(&e)))?;
+        let kinematics = TankKinematics { acceleration: Vector3::from(self.values.acceleration) };
+        let simulation = Simulation::new(scene, kinematics).map_err(|e| e.to_string())?;
+        let (fluid, walls) = simulation.particle_count();
+        let mut log = vec![format!("{fluid} fluid and {walls} wall particles, c0 = {} m/s", simulation.sound_speed())];
+        log.extend(scene.resolve().groups.report(scene.fluid.viscosity));
+        self.values.outputs = Some(simulation.diagnostics());
+        self.simulation = Some(simulation);
+        Ok(log)
+    }
+
+    /// Simulated time since the start, 0 before initialisation.
+    pub fn time(&self) -> f64 {
+        self.simulation.as_ref().map_or(0.0, Simulation::time)
+    }
+
+    fn simulation(&self) -> &Simulation {
+        self.simulation.as_ref().expect("a simulation exists from ExitInitializationMode on")
+    }
+
+    /// Advances to simulated time `t_end`, the inputs held from their present values (or ramped
+    /// by their derivatives, which the step uses up). Returns the step's line for the solver
+    /// log, whose time is the FMU time (`start_time` + simulated time), and whether the step was
+    /// sound; the outputs are those of the last good state either way.
+    pub fn step(&mut self, t_end: f64, start_time: f64) -> (String, Result<(), SolverError>) {
+        let simulation = self.simulation.as_mut().expect("a simulation exists from ExitInitializationMode on");
+        let (a0, rate, t0) =
+            (Vector3::from(self.values.acceleration), Vector3::from(self.input_derivatives), simulation.time());
+        let kinematics = move |s: f64| TankKinematics { acceleration: a0 + rate * (s - t0) };
+        let steps_before = simulation.steps();
+        let result = simulation.advance_to(t_end, &kinematics);
+        let d = simulation.diagnostics();
+        self.input_derivatives = [0.0; 3];
+        let line = format!(
+            "step to t = {} s: {} internal steps (total {}), last dt = {:.3e} s ({}), max |rho/rho0 - 1| = {:.2e}",
+            start_time + simulation.time(),
+            d.steps - steps_before,
+            d.steps,
+            d.dt,
+            d.dt_limit,
+            d.max_density_deviation
+        );
+        self.values.outputs = Some(d);
+        (line, result)
+    }
+
+    /// Writes `particles_NNNNNN.vtp` when a multiple of output.vtk_interval has been reached;
+    /// Err says why a snapshot could not be written.
+    pub fn write_snapshot_if_due(&mut self) -> Result<(), String> {
+        let (folder, interval) = (&self.values.vtk_folder, self.values.scene.output.vtk_interval);
+        let Some(simulation) = self.simulation.as_ref().filter(|_| !folder.is_empty() && interval > 0.0) else {
+            return Ok(());
+        };
+        let k = (simulation.time() / interval + TIME_TOLERANCE).floor() as u64;
+        if self.vtk_written.is_some_and(|written| written >= k) {
+            return Ok(());
+        }
+        let path = PathBuf::from(folder).join(format!("particles_{k:06}.vtp"));
+        let written = std::fs::create_dir_all(folder).and_then(|()| simulation.write_vtk(&path));
+        self.vtk_written = Some(k);
+        written.map_err(|e| format!("cannot write the particle snapshot {}: {e}", path.display()))
+    }
+
+    pub fn snapshot(&self) -> Snapshot {
+        self.simulation().snapshot()
+    }
+
+    /// Puts a saved state back, rebuilding the simulation when it was saved with other
+    /// parameters (a state deserialised into another instance).
+    pub fn restore(
+        &mut self,
+        scene_toml: &str,
+        vtk_folder: &str,
+        acceleration: [f64; 3],
+        snapshot: &Snapshot,
+    ) -> Result<(), String> {
+        let scene = Scene::from_toml_str(scene_toml).map_err(|e| format!("the saved parameters are invalid: {e}"))?;
+        if self.values.scene != scene {
+            self.simulation = Some(Simulation::new(&scene, TankKinematics::default()).map_err(|e| e.to_string())?);
+        }
+        let simulation = self.simulation.as_mut().expect("a simulation exists once initialized");
+        simulation.restore(snapshot).map_err(|e| e.to_string())?;
+        self.values =
+            Values { scene, vtk_folder: vtk_folder.to_owned(), acceleration, outputs: Some(simulation.diagnostics()) };
+        self.input_derivatives = [0.0; 3];
+        self.vtk_written = None;
+        Ok(())
+    }
+}
+
+/// A validation error with the scene field replaced by the FMI variable that sets it.
+fn describe_scene_error(error: &SceneError) -> String {
+    match error {
+        SceneError::Invalid { field, value, rule } => match variables::name_of_scene_field(field) {
+            Some(name) => format!("{name} = {value}: {rule}"),
+            None => format!("(scene field {field}, fixed in the FMU) = {value}: {rule}"),
+        },
+        other => other.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scene_errors_name_the_fmi_variable() {
+        let mut scene = Scene::default();
+        scene.motion = crate::scene::Motion::FreeDecay { amplitude: 1.0 };
+        let message = describe_scene_error(&scene.validate().unwrap_err());
+        assert!(message.starts_with("motion.free_decay_amplitude = 1: "), "{message}");
+    }
+}

@@ -1,0 +1,157 @@
+//! Throughput benchmark: particle-steps and neighbour interactions per second on a 2D dam break
+//! and a 3D sloshing tank, median of repeated runs.
+
+use crate::run::simulation::Simulation;
+use crate::run::standalone::prescribed;
+use crate::scene::{DensityDiffusion, Motion, Scene, Switch};
+use std::time::Instant;
+
+/// A benchmark case: a scene and its name.
+pub struct Case {
+    pub name: String,
+    pub scene: Scene,
+}
+
+/// The 2D dam break of Martin & Moyce, examples/scenes/dam_break.toml (the studies' test
+/// `bench_scenes_are_the_example_scenes` holds them equal), with 20k liquid particles.
+pub fn dam_break_2d() -> Scene {
+    let mut s = Scene::default();
+    (s.tank.length, s.tank.width, s.tank.height) = (0.28575, 1.0, 0.17145);
+    (s.fill.height, s.fill.column_length) = (0.1143, Some(0.05715));
+    s.fluid.expected_velocity = 2.118;
+    (s.numerics.dx, s.numerics.alpha) = (2.8575e-3, 0.02);
+    (s.output.end_time, s.output.interval) = (0.1673, 2.0e-3);
+    s.numerics.dx = s.fill.column_length.expect("a column") / 100.0;
+    s
+}
+
+/// The forced-surge tank of examples/scenes/forced_surge.toml in 3D, 0.1 m wide, about 100k
+/// particles with the walls.
+pub fn sloshing_tank_3d() -> Scene {
+    let mut s = forced_surge_2d();
+    s.dimension = 3;
+    s.tank.width = 0.1;
+    s.numerics.dx = 0.0036;
+    s.numerics.h_over_dx = 1.5;
+    s
+}
+
+/// examples/scenes/forced_surge.toml: surge at half the first mode of a 0.2 m tank half full.
+pub fn forced_surge_2d() -> Scene {
+    let mut s = Scene::default();
+    (s.tank.length, s.tank.width, s.tank.height, s.fill.height) = (0.2, 1.0, 0.2, 0.1);
+    s.numerics.dx = 5.0e-3;
+    s.motion =
+        Motion::Harmonic { amplitude: 5.0e-3, frequency: 0.94603, direction: [1.0, 0.0, 0.0], ramp_time: 1.05705 };
+    (s.output.end_time, s.output.interval) = (3.1712, 0.021141);
+    s
+}
+
+/// What `cases` builds.
+#[derive(Clone, Debug, Default)]
+pub struct Selection {
+    /// Leave out the 3D tank.
+    pub only_2d: bool,
+    /// Overrides h/dx in every case (DualSPHysics' dam break uses h = 1.414 dp).
+    pub h_over_dx: Option<f64>,
+    /// Adds the 2D case once with each term switched off, so that the difference in time is
+    /// that term's cost.
+    pub terms: bool,
+}
+
+pub fn cases(selection: &Selection) -> Vec<Case> {
+    let mut cases = vec![Case { name: "2D dam break".into(), scene: dam_break_2d() }];
+    if selection.terms {
+        cases.extend(without_each_term(&dam_break_2d()));
+    }
+    if !selection.only_2d {
+        cases.push(Case { name: "3D sloshing tank".into(), scene: sloshing_tank_3d() });
+    }
+    if let Some(ratio) = selection.h_over_dx {
+        for case in &mut cases {
+            case.scene.numerics.h_over_dx = ratio;
+            case.name = format!("{}, h = {ratio} dx", case.name);
+        }
+    }
+    cases
+}
+
+/// The scene once without each term that can be switched off (the Adami walls cannot).
+fn without_each_term(full: &Scene) -> Vec<Case> {
+    let variant = |name: &str, change: fn(&mut Scene)| {
+        let mut scene = full.clone();
+        change(&mut scene);
+        Case { name: format!("2D dam break without {name}"), scene }
+    };
+    vec![
+        variant("pressure", |s| s.physics.pressure = false),
+        variant("artificial viscosity", |s| s.physics.artificial_viscosity = false),
+        variant("laminar viscosity", |s| s.physics.laminar_viscosity = Switch::Off),
+        variant("the density-gradient correction", |s| s.numerics.density_diffusion = DensityDiffusion::Plain),
+        variant("density diffusion", |s| s.numerics.delta = 0.0),
+    ]
+}
+
+/// One row of the benchmark table.
+#[derive(Clone, Debug)]
+pub struct Measurement {
+    pub case: String,
+    pub threads: usize,
+    pub fluid: usize,
+    pub walls: usize,
+    pub steps: u64,
+    /// Median wall time of one step [s].
+    pub seconds_per_step: f64,
+    /// Pair visits within the support in one step, all passes together.
+    pub interactions_per_step: usize,
+    /// Heap the solver holds, per particle (liquid and wall).
+    pub bytes_per_particle: f64,
+}
+
+impl Measurement {
+    /// Liquid particles advanced per second (each step evaluates their forces once).
+    pub fn particle_steps_per_second(&self) -> f64 {
+        self.fluid as f64 / self.seconds_per_step
+    }
+
+    pub fn interactions_per_second(&self) -> f64 {
+        self.interactions_per_step as f64 / self.seconds_per_step
+    }
+}
+
+fn run_steps(scene: &Scene, steps: u64, repeats: usize) -> (usize, usize, Vec<f64>, usize, f64) {
+    let kinematics = prescribed(scene);
+    let mut sim = Simulation::new(scene, kinematics(0.0)).expect("benchmark scene starts");
+    let (fluid_all, fluid_fluid, wall_fluid) = sim.interaction_counts();
+    let (fluid, walls) = sim.particle_count();
+    let bytes = sim.memory_bytes() as f64 / (fluid + walls) as f64;
+    let mut times = Vec::new();
+    for _ in 0..repeats {
+        let start = Instant::now();
+        let (t0, steps0) = (sim.time(), sim.steps());
+        let (dt, _) = sim.stable_dt();
+        sim.advance_to(t0 + dt * steps as f64, &kinematics).expect("benchmark steps stay stable");
+        // The time step shrinks as the column collapses, so landing on the end takes a step or
+        // two more than asked: divide by the steps taken.
+        times.push(start.elapsed().as_secs_f64() / (sim.steps() - steps0) as f64);
+    }
+    (fluid, walls, times, 2 * fluid_all + fluid_fluid + wall_fluid, bytes)
+}
+
+/// Times `steps` steps `repeats` times for each thread count and case.
+pub fn measure(case: &Case, threads: usize, steps: u64, repeats: usize) -> Measurement {
+    let mut scene = case.scene.clone();
+    scene.numerics.threads = threads;
+    let (fluid, walls, mut times, interactions, bytes) = run_steps(&scene, steps, repeats);
+    times.sort_by(f64::total_cmp);
+    Measurement {
+        case: case.name.clone(),
+        threads,
+        fluid,
+        walls,
+        steps,
+        seconds_per_step: times[times.len() / 2],
+        interactions_per_step: interactions,
+        bytes_per_particle: bytes,
+    }
+}

@@ -1,0 +1,105 @@
+//! The constants of a run, derived once from the scene and its resolved values.
+
+use crate::scene::motion::Gravity;
+use crate::scene::{DensityDiffusion, Scene, SurfaceTensionModel, WallSlip};
+use crate::solver::frame::{TankFrame, TankKinematics};
+use crate::solver::geometry;
+use crate::sph::contact_angle::ContactAngle;
+use crate::sph::eos::Tait;
+use crate::sph::kernel::WendlandC2;
+use crate::sph::newmark::Newmark;
+use crate::sph::pairwise_force::Pairwise;
+use crate::sph::surface_tension::{Csf, Form};
+use crate::sph::timestep::Factors;
+use nalgebra::{SVector, Vector3};
+
+/// Constants of a run, derived once from the scene.
+#[derive(Clone, Debug)]
+pub struct Config<const D: usize> {
+    pub kernel: WendlandC2<D>,
+    pub eos: Tait,
+    pub newmark: Newmark,
+    pub factors: Factors,
+    pub h: f64,
+    pub dx: f64,
+    pub nu: f64,
+    pub alpha: f64,
+    pub delta: f64,
+    pub density_diffusion: DensityDiffusion,
+    pub pressure: bool,
+    pub artificial_viscosity: bool,
+    pub laminar_viscosity: bool,
+    pub body_force: bool,
+    pub wall_slip: WallSlip,
+    pub gravity: Gravity,
+    pub fixed_dt: Option<f64>,
+    pub max_density_deviation: f64,
+    /// The smallest step a stability limit may ask for [s].
+    pub min_dt: f64,
+    pub tank_extent: SVector<f64, D>,
+    /// Whether the tank has wall particles (false: a free droplet).
+    pub walls: bool,
+    pub periodic_x: Option<f64>,
+    /// The CSF models (eqs. 25-36, 40); None when off.
+    pub csf: Option<Csf>,
+    /// The pairwise force (eq. 39); None when off.
+    pub pairwise: Option<Pairwise>,
+    /// sigma / rho0 of the surface-tension model that is on, for the capillary step limit.
+    pub capillarity: Option<f64>,
+    pub reference_point: Vector3<f64>,
+}
+
+impl<const D: usize> Config<D> {
+    pub fn new(scene: &Scene) -> Self {
+        let n = &scene.numerics;
+        let resolved = scene.resolve();
+        let (h, c0) = (resolved.smoothing_length, resolved.sound_speed);
+        Self {
+            kernel: WendlandC2::new(h),
+            eos: Tait::new(scene.fluid.density, c0),
+            newmark: Newmark { gamma: n.newmark_gamma, beta: n.newmark_beta },
+            factors: Factors { cfl: n.cfl, force: n.force_factor, viscous: n.viscous_factor },
+            h,
+            dx: n.dx,
+            nu: scene.fluid.viscosity,
+            alpha: n.alpha,
+            delta: n.delta,
+            density_diffusion: if n.delta > 0.0 { n.density_diffusion } else { DensityDiffusion::Off },
+            pressure: scene.physics.pressure,
+            artificial_viscosity: scene.physics.artificial_viscosity && n.alpha > 0.0,
+            laminar_viscosity: resolved.laminar_viscosity,
+            body_force: scene.physics.body_force,
+            wall_slip: scene.physics.wall_slip,
+            gravity: Gravity::of(scene),
+            fixed_dt: n.fixed_dt,
+            max_density_deviation: n.max_density_deviation,
+            min_dt: n.min_dt_fraction * n.cfl * h / c0,
+            tank_extent: geometry::tank_extent(scene),
+            walls: scene.tank.walls,
+            periodic_x: scene.tank.periodic_x.then_some(scene.tank.length),
+            csf: csf(scene, resolved.surface_tension),
+            pairwise: resolved.pairwise,
+            capillarity: Some(resolved.sigma_over_rho).filter(|&s| s > 0.0),
+            reference_point: Vector3::from(scene.tank.reference_point),
+        }
+    }
+
+    /// The body forces of the tank frame at time t (none with `physics.body_force` off).
+    pub(super) fn frame(&self, kinematics: &TankKinematics, t: f64) -> TankFrame<D> {
+        let gravity = if self.body_force { self.gravity.at(t) } else { Vector3::zeros() };
+        let kinematics = if self.body_force { *kinematics } else { TankKinematics::default() };
+        TankFrame::new(&gravity, &kinematics)
+    }
+}
+
+/// The CSF model of eqs. 25-36 or 40 when it is the running `model`.
+fn csf(scene: &Scene, model: SurfaceTensionModel) -> Option<Csf> {
+    let st = &scene.surface_tension;
+    let form = match model {
+        SurfaceTensionModel::Csf => Form::ContactAngle,
+        SurfaceTensionModel::CsfDivergence => Form::Divergence,
+        _ => return None,
+    };
+    let (dx, threshold) = (scene.numerics.dx, st.surface_threshold);
+    Some(Csf { form, sigma: st.sigma, threshold, contact_angle: ContactAngle::new(st.contact_angle, dx) })
+}

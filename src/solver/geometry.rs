@@ -1,0 +1,171 @@
+//! Initial particle layout: the liquid lattice, the tank's wall layers and the initial state
+//! (hydrostatic density, optional first-mode tilt).
+
+use crate::scene::motion::Gravity;
+use crate::scene::{Droplet, DropletShape, Motion, Scene};
+use crate::solver::frame::{to_solver, vertical_axis};
+use crate::solver::particles::Particles;
+use crate::sph::eos::Tait;
+use nalgebra::{SVector, Vector3};
+use std::f64::consts::PI;
+
+/// One lattice coordinate along an axis and whether it lies inside the tank.
+#[derive(Clone, Copy)]
+struct Coordinate {
+    value: f64,
+    inside: bool,
+}
+
+/// The tank's inner extent along each solver axis.
+pub fn tank_extent<const D: usize>(scene: &Scene) -> SVector<f64, D> {
+    SVector::<f64, D>::from_fn(|a, _| match (D, a) {
+        (_, 0) => scene.tank.length,
+        (3, 1) => scene.tank.width,
+        _ => scene.tank.height,
+    })
+}
+
+/// Lattice spacing along each solver axis. Horizontal spacings divide the tank exactly; the
+/// vertical one divides the fill depth exactly, so the liquid volume is the scene's.
+pub fn spacing<const D: usize>(scene: &Scene) -> SVector<f64, D> {
+    let dx = scene.numerics.dx;
+    let divide = |extent: f64| extent / (extent / dx).round().max(1.0);
+    let fill = scene.fill.height;
+    SVector::<f64, D>::from_fn(|axis, _| match (D, axis) {
+        (_, 0) => divide(scene.tank.length),
+        (3, 1) => divide(scene.tank.width),
+        _ if fill > 0.0 => divide(fill),
+        _ => dx,
+    })
+}
+
+fn axis_coordinates(extent: f64, step: f64, layers: usize, walls: bool) -> Vec<Coordinate> {
+    let wall = |value| Coordinate { value, inside: false };
+    let mut coords: Vec<Coordinate> = Vec::new();
+    if walls {
+        coords.extend((0..layers).rev().map(|k| wall(-(k as f64 + 0.5) * step)));
+    }
+    let inside = (0..).map(|k| (k as f64 + 0.5) * step).take_while(|&v| v < extent);
+    coords.extend(inside.map(|value| Coordinate { value, inside: true }));
+    if walls {
+        coords.extend((0..layers).map(|k| wall(extent + (k as f64 + 0.5) * step)));
+    }
+    coords
+}
+
+/// Calls `visit(position, inside)` for every point of the product lattice.
+fn for_each_point<const D: usize>(axes: &[Vec<Coordinate>], mut visit: impl FnMut(SVector<f64, D>, bool)) {
+    let mut index = [0usize; D];
+    loop {
+        let position = SVector::<f64, D>::from_fn(|a, _| axes[a][index[a]].value);
+        visit(position, (0..D).all(|a| axes[a][index[a]].inside));
+        let mut a = 0;
+        while a < D {
+            index[a] += 1;
+            if index[a] < axes[a].len() {
+                break;
+            }
+            index[a] = 0;
+            a += 1;
+        }
+        if a == D {
+            return;
+        }
+    }
+}
+
+/// First-mode free-surface elevation eta(x) = A cos(pi x / L) of a free-decay scene.
+pub fn initial_elevation(scene: &Scene, x: f64) -> f64 {
+    match scene.motion {
+        Motion::FreeDecay { amplitude } => amplitude * (PI * x / scene.tank.length).cos(),
+        _ => 0.0,
+    }
+}
+
+/// Whether lattice point p (solver axes) lies strictly inside the droplet.
+fn in_droplet<const D: usize>(droplet: &Droplet, p: &SVector<f64, D>) -> bool {
+    let centre: SVector<f64, D> = to_solver(&Vector3::from(droplet.centre));
+    let semi: SVector<f64, D> = to_solver(&Vector3::from(droplet.semi_axes));
+    let d = (p - centre).component_div(&semi);
+    match droplet.shape {
+        DropletShape::Box => d.amax() < 1.0,
+        DropletShape::Ellipsoid => d.norm_squared() < 1.0,
+    }
+}
+
+/// Builds the particles of a scene: fluid at rest with hydrostatic density, walls around it.
+pub fn build<const D: usize>(scene: &Scene, eos: &Tait) -> Particles<D> {
+    let step = spacing::<D>(scene);
+    let layers = scene.resolve().wall_layers(step.min());
+    let z = vertical_axis::<D>();
+    let extents = tank_extent::<D>(scene);
+    let axes: Vec<Vec<Coordinate>> = (0..D)
+        .map(|a| axis_coordinates(extents[a], step[a], layers, scene.tank.walls && !(a == 0 && scene.tank.periodic_x)))
+        .collect();
+    let cell_volume = step.product();
+    let fill = scene.fill.height;
+    let column = scene.fill.column_length.unwrap_or(scene.tank.length);
+    let g_vertical = Gravity::of(scene).at(0.0)[2];
+    let rho0 = scene.fluid.density;
+
+    let mut fluid: Vec<(SVector<f64, D>, f64, f64)> = Vec::new();
+    let mut walls: Vec<SVector<f64, D>> = Vec::new();
+    for_each_point::<D>(&axes, |p, inside| {
+        if !inside {
+            walls.push(p);
+        } else if p[z] < fill && p[0] < column {
+            // Stretch each column to the tilted surface; mass follows the stretched volume.
+            let stretch = 1.0 + initial_elevation(scene, p[0]) / fill;
+            let mut q = p;
+            q[z] *= stretch;
+            let pressure = -rho0 * g_vertical * (fill * stretch - q[z]);
+            fluid.push((q, eos.density(pressure), rho0 * cell_volume * stretch));
+        } else if scene.fill.droplet.as_ref().is_some_and(|d| in_droplet(d, &p)) {
+            fluid.push((p, rho0, rho0 * cell_volume));
+        }
+    });
+
+    let n_fluid = fluid.len();
+    let n = n_fluid + walls.len();
+    let mut particles = Particles {
+        n_fluid,
+        position: Vec::with_capacity(n),
+        velocity: vec![SVector::zeros(); n],
+        density: Vec::with_capacity(n),
+        pressure: vec![0.0; n],
+        mass: Vec::with_capacity(n),
+    };
+    for (p, rho, m) in fluid {
+        particles.position.push(p);
+        particles.density.push(rho);
+        particles.mass.push(m);
+    }
+    for p in walls {
+        particles.position.push(p);
+        particles.density.push(rho0);
+        particles.mass.push(rho0 * cell_volume);
+    }
+    for i in 0..n {
+        particles.pressure[i] = eos.pressure(particles.density[i]);
+    }
+    particles
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn liquid_volume_and_wall_layers_match_the_scene() {
+        let scene = Scene::default();
+        let eos = Tait::new(998.0, 10.0);
+        let p: Particles<2> = build(&scene, &eos);
+        let volume: f64 = p.fluid().map(|i| p.mass[i] / scene.fluid.density).sum();
+        assert!((volume / (scene.tank.length * scene.fill.height) - 1.0).abs() < 1e-12);
+        let min_x = p.walls().map(|i| p.position[i][0]).fold(f64::MAX, f64::min);
+        let dx = spacing::<2>(&scene)[0];
+        let depth = -min_x + 0.5 * dx;
+        let support = crate::sph::kernel::support_radius(scene.resolve().smoothing_length);
+        assert!(depth >= support - 1e-12 && depth < support + dx);
+    }
+}

@@ -1,0 +1,216 @@
+//! The scheme: combines the terms of eqs. 15-22 and the Adami walls into one weakly-compressible
+//! SPH solver in the tank frame, advanced by the explicit Newmark scheme.
+//!
+//! Per step: predict velocities; one neighbour pass at mid-step for the continuity rate; drift
+//! positions and densities; rebuild the cells; one pass for renormalisation and walls; one pass
+//! for the accelerations, the density diffusion and the loads on the tank; correct.
+//! Every pass gathers per particle, so results do not depend on the thread count.
+//!
+//! `run::simulation::Simulation` is the one stepping path, whatever the dimension; `Solver::<D>`
+//! is the lower entry for a study that reads the particles, and refuses a scene of another
+//! dimension.
+
+pub mod checks;
+pub mod config;
+pub mod frame;
+pub mod geometry;
+pub mod particles;
+pub mod passes;
+pub mod state;
+pub mod worker_pool;
+
+use crate::scene::Scene;
+use crate::sph::timestep::{self, Limit, Limits};
+use checks::{check_drift, check_finite, check_limits};
+use config::Config;
+use frame::TankKinematics;
+use nalgebra::SVector;
+use passes::{Scratch, bytes, cell_grid, correct, drift, evaluate, limits};
+use rayon::prelude::*;
+use state::{Loads, State};
+use worker_pool::WorkerPool;
+
+#[derive(Debug, thiserror::Error)]
+pub enum SolverError {
+    #[error("unstable step at t = {time} s: {reason}; the state before the step is kept")]
+    Unstable { time: f64, reason: String },
+    #[error("invalid tank motion at t = {time} s: {reason}")]
+    InvalidInput { time: f64, reason: String },
+    #[error("cannot start the worker threads: {0}")]
+    Threads(String),
+    #[error("a {scene}D scene cannot run in a {solver}D solver")]
+    Dimension { scene: usize, solver: usize },
+}
+
+pub struct Solver<const D: usize> {
+    config: Config<D>,
+    state: State<D>,
+    trial: State<D>,
+    scratch: Scratch<D>,
+    pool: WorkerPool,
+}
+
+impl<const D: usize> Solver<D> {
+    /// Builds the particles of a validated scene and evaluates the initial accelerations.
+    pub fn new(scene: &Scene, kinematics: TankKinematics) -> Result<Self, SolverError> {
+        if scene.dimension != D {
+            return Err(SolverError::Dimension { scene: scene.dimension, solver: D });
+        }
+        let config = Config::<D>::new(scene);
+        let particles = geometry::build::<D>(scene, &config.eos);
+        let pool = WorkerPool::new(scene.numerics.threads).map_err(|e| SolverError::Threads(e.to_string()))?;
+        let nf = particles.n_fluid;
+        let scratch = Scratch::new(&config, &particles);
+        let state = State {
+            time: 0.0,
+            steps: 0,
+            particles,
+            acceleration: vec![SVector::zeros(); nf],
+            diffusion: vec![0.0; nf],
+            diffusion_previous: vec![0.0; nf],
+            kinematics,
+            loads: Loads::default(),
+            limits: Limits {
+                cfl: f64::INFINITY,
+                force: f64::INFINITY,
+                viscous: f64::INFINITY,
+                capillary: f64::INFINITY,
+            },
+            last_dt: 0.0,
+            last_limit: Limit::Cfl,
+        };
+        let mut solver = Self { config, trial: state.clone(), state, scratch, pool };
+        solver.check_kinematics(&kinematics)?;
+        let Self { config, state, scratch, pool, .. } = &mut solver;
+        pool.install(|| {
+            scratch.velocities.clone_from(&state.particles.velocity);
+            evaluate(config, state, scratch, &kinematics, 0.0);
+        });
+        state.diffusion_previous.clone_from(&state.diffusion);
+        state.limits = pool.install(|| limits(config, state));
+        solver.trial = solver.state.clone();
+        Ok(solver)
+    }
+
+    pub fn config(&self) -> &Config<D> {
+        &self.config
+    }
+
+    pub fn state(&self) -> &State<D> {
+        &self.state
+    }
+
+    /// Replaces the state (e.g. one saved earlier from the same scene).
+    pub fn set_state(&mut self, state: State<D>) {
+        self.state = state;
+    }
+
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    /// Neighbour pairs one step visits within the kernel support: (fluid with any particle, as
+    /// in the mid-step and force passes; fluid with fluid, as in renormalisation; wall with fluid,
+    /// as in the wall extrapolation).
+    pub fn interaction_counts(&self) -> (usize, usize, usize) {
+        let p = &self.state.particles;
+        let mut grid = cell_grid(&self.config, &p.position);
+        grid.build(&p.position, p.n_fluid);
+        let count = |range: std::ops::Range<usize>, fluid_only: bool| -> usize {
+            range
+                .into_par_iter()
+                .map(|i| {
+                    let mut n = 0;
+                    let visit = |j: usize, _: SVector<f64, D>, _: f64| n += usize::from(j != i);
+                    if fluid_only {
+                        grid.for_each_fluid_neighbour(&p.position, &p.position[i], visit)
+                    } else {
+                        grid.for_each_neighbour(&p.position, &p.position[i], visit)
+                    }
+                    n
+                })
+                .sum()
+        };
+        self.pool.install(|| (count(p.fluid(), false), count(p.fluid(), true), count(p.walls(), true)))
+    }
+
+    /// Heap the solver holds: both copies of the state, the scratch buffers and the cells.
+    pub fn memory_bytes(&self) -> usize {
+        let state = |s: &State<D>| {
+            let p = &s.particles;
+            bytes(&p.position)
+                + bytes(&p.velocity)
+                + bytes(&p.density)
+                + bytes(&p.pressure)
+                + bytes(&p.mass)
+                + bytes(&s.acceleration)
+                + bytes(&s.diffusion)
+                + bytes(&s.diffusion_previous)
+        };
+        state(&self.state) + state(&self.trial) + self.scratch.memory_bytes()
+    }
+
+    /// The step the stability limits allow now.
+    pub fn stable_dt(&self) -> (f64, Limit) {
+        match self.config.fixed_dt {
+            Some(dt) => (dt, Limit::Fixed),
+            None => self.state.limits.smallest(),
+        }
+    }
+
+    /// Sub-cycles to exactly `t_end`, with the tank motion given as a function of time. On an
+    /// unstable step the state before that step is kept and the error says why.
+    pub fn advance_to(&mut self, t_end: f64, kinematics: &dyn Fn(f64) -> TankKinematics) -> Result<(), SolverError> {
+        while self.state.time < t_end {
+            let (stable, limit) = self.stable_dt();
+            let (dt, lands) = timestep::landing_step(self.state.time, t_end, stable);
+            let t_new = if lands { t_end } else { self.state.time + dt };
+            let motion = kinematics(t_new);
+            self.check_kinematics(&motion)?;
+            self.step(dt, t_new, &motion)?;
+            self.state.last_limit = if dt < stable { Limit::Landing } else { limit };
+        }
+        Ok(())
+    }
+
+    fn check_kinematics(&self, k: &TankKinematics) -> Result<(), SolverError> {
+        if k.acceleration.iter().all(|a| a.is_finite()) {
+            Ok(())
+        } else {
+            Err(SolverError::InvalidInput {
+                time: self.state.time,
+                reason: format!("tank acceleration {:?} is not finite", k.acceleration.as_slice()),
+            })
+        }
+    }
+
+    /// One Newmark step of size dt ending at t_new, computed on a copy of the state that
+    /// replaces it only when the step is sound.
+    fn step(&mut self, dt: f64, t_new: f64, kinematics: &TankKinematics) -> Result<(), SolverError> {
+        let Self { config, state, trial, scratch, pool } = self;
+        trial.clone_from(state);
+        pool.install(|| {
+            drift(config, trial, scratch, dt);
+            check_drift(config, trial)?;
+            scratch.velocities.clone_from(&trial.particles.velocity);
+            let nm = config.newmark;
+            scratch.velocities[..trial.particles.n_fluid]
+                .par_iter_mut()
+                .zip(scratch.predicted_velocity.par_iter().zip(trial.acceleration.par_iter()))
+                .for_each(|(u, (u_p, a))| *u = nm.evaluation_velocity(u_p, a, dt));
+            evaluate(config, trial, scratch, kinematics, t_new);
+            correct(config, trial, scratch, dt);
+            check_finite(trial)
+        })
+        .map_err(|reason| SolverError::Unstable { time: state.time, reason })?;
+        trial.time = t_new;
+        trial.steps += 1;
+        trial.last_dt = dt;
+        // In the instance's pool: outside it rayon would start its global pool, whose threads
+        // outlive the solver.
+        trial.limits = pool.install(|| limits(config, trial));
+        check_limits(config, &trial.limits).map_err(|reason| SolverError::Unstable { time: state.time, reason })?;
+        std::mem::swap(state, trial);
+        Ok(())
+    }
+}

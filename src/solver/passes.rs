@@ -1,0 +1,443 @@
+//! The passes of one force evaluation and one step, in the order the step runs them. Each pass
+//! gathers per particle over its neighbours, so results do not depend on the thread count.
+//!
+//! | pass | computes | terms (docs/formulation.md) |
+//! | --- | --- | --- |
+//! | `drift` | predicted velocities u_p, the continuity rate at mid-step, densities and positions at the end of the step | eqs. 18, 61-62 |
+//! | `evaluate`: pressures | p of each liquid particle | eq. 15 |
+//! | `extrapolate_walls` | wall pressure, density and no-slip velocity | eqs. 48-49 (Adami et al. 2012) |
+//! | `renormalise` | L_i and the renormalised density gradients | eqs. 20-21 |
+//! | `surface_tension_pass` | the CSF normals, their smoothing, the CSF acceleration | eqs. 25-36, 40 |
+//! | `fluid_rates` | pressure, artificial and laminar viscosity, pairwise force, body force, density diffusion, the loads on the tank | eqs. 16-17, 19, 39, 44, 50, 66 |
+//! | `correct` | velocities (and positions for beta > 0) | eqs. 37-38, 61 |
+//! | `limits` | the stability limits of the next step | eq. 60 |
+
+use crate::scene::{DensityDiffusion, WallSlip};
+use crate::solver::config::Config;
+use crate::solver::frame::{TankFrame, TankKinematics, to_world};
+use crate::solver::particles::Particles;
+use crate::solver::state::{Loads, State};
+use crate::sph::boundary::{WallState, WallSums};
+use crate::sph::continuity;
+use crate::sph::momentum;
+use crate::sph::neighbours::CellGrid;
+use crate::sph::renormalisation::{self, Renormalised};
+use crate::sph::surface_tension::{self, Csf, Neighbourhood};
+use crate::sph::timestep::Limits;
+use crate::sph::viscosity;
+use nalgebra::{SVector, Vector3};
+use rayon::prelude::*;
+
+/// Per fluid particle results of the force pass.
+#[derive(Clone, Copy, Debug)]
+struct Rates<const D: usize> {
+    acceleration: SVector<f64, D>,
+    diffusion: f64,
+    wall_acceleration: SVector<f64, D>,
+    wall_moment: Vector3<f64>,
+}
+
+impl<const D: usize> Default for Rates<D> {
+    fn default() -> Self {
+        Self {
+            acceleration: SVector::zeros(),
+            diffusion: 0.0,
+            wall_acceleration: SVector::zeros(),
+            wall_moment: Vector3::zeros(),
+        }
+    }
+}
+
+/// What the pair terms read of a neighbour j, packed so that a pair loads one record instead
+/// of six bounds-checked arrays.
+#[derive(Clone, Copy, Debug)]
+struct Neighbour<const D: usize> {
+    velocity: SVector<f64, D>,
+    /// The renormalised density gradient (zero for walls and without renormalisation).
+    density_gradient: SVector<f64, D>,
+    mass: f64,
+    density: f64,
+    /// V = m/rho and P/rho^2, computed once per evaluation instead of per pair.
+    volume: f64,
+    p_over_rho2: f64,
+}
+
+impl<const D: usize> Neighbour<D> {
+    fn of(p: &Particles<D>, velocities: &[SVector<f64, D>], j: usize) -> Self {
+        let rho = p.density[j];
+        Self {
+            velocity: velocities[j],
+            density_gradient: SVector::zeros(),
+            mass: p.mass[j],
+            density: rho,
+            volume: p.volume(j),
+            p_over_rho2: p.pressure[j] / (rho * rho),
+        }
+    }
+}
+
+impl<const D: usize> Default for Neighbour<D> {
+    fn default() -> Self {
+        Self {
+            velocity: SVector::zeros(),
+            density_gradient: SVector::zeros(),
+            mass: 0.0,
+            density: 0.0,
+            volume: 0.0,
+            p_over_rho2: 0.0,
+        }
+    }
+}
+
+/// Buffers reused from step to step, so the step loop allocates nothing.
+#[derive(Clone, Debug)]
+pub(super) struct Scratch<const D: usize> {
+    pub(super) grid: CellGrid<D>,
+    pub(super) positions: Vec<SVector<f64, D>>,
+    pub(super) velocities: Vec<SVector<f64, D>>,
+    /// u_p of every particle; the walls' stay zero (at rest in the tank frame), so that the
+    /// continuity pass reads any neighbour's without asking which kind it is.
+    pub(super) predicted_velocity: Vec<SVector<f64, D>>,
+    pub(super) continuity_rate: Vec<f64>,
+    pub(super) renormalised: Vec<Renormalised<D>>,
+    pub(super) walls: Vec<WallState<D>>,
+    neighbours: Vec<Neighbour<D>>,
+    /// The CSF gathers; empty when no CSF model is on.
+    pub(super) csf: surface_tension::Buffers<D>,
+    rates: Vec<Rates<D>>,
+}
+
+impl<const D: usize> Scratch<D> {
+    /// Buffers sized for `particles`, with the cells over their bounding box.
+    pub(super) fn new(config: &Config<D>, particles: &Particles<D>) -> Self {
+        let n = particles.len();
+        let nf = particles.n_fluid;
+        Self {
+            grid: cell_grid(config, &particles.position),
+            positions: particles.position.clone(),
+            velocities: particles.velocity.clone(),
+            predicted_velocity: vec![SVector::zeros(); n],
+            continuity_rate: vec![0.0; nf],
+            renormalised: vec![Renormalised::default(); nf],
+            walls: Vec::with_capacity(n - nf),
+            neighbours: vec![Neighbour::default(); n],
+            csf: if config.csf.is_some() {
+                surface_tension::Buffers::new(nf)
+            } else {
+                surface_tension::Buffers::default()
+            },
+            rates: vec![Rates::default(); nf],
+        }
+    }
+
+    /// Heap the buffers and the cells hold.
+    pub(super) fn memory_bytes(&self) -> usize {
+        self.grid.memory_bytes()
+            + bytes(&self.positions)
+            + bytes(&self.velocities)
+            + bytes(&self.predicted_velocity)
+            + bytes(&self.continuity_rate)
+            + bytes(&self.renormalised)
+            + bytes(&self.walls)
+            + bytes(&self.neighbours)
+            + self.csf.memory_bytes()
+            + bytes(&self.rates)
+    }
+}
+
+/// Heap a vector holds.
+pub(super) fn bytes<T>(v: &Vec<T>) -> usize {
+    v.capacity() * std::mem::size_of::<T>()
+}
+
+/// Cells over the particles' bounding box, one support wider on each side.
+pub(super) fn cell_grid<const D: usize>(config: &Config<D>, positions: &[SVector<f64, D>]) -> CellGrid<D> {
+    let (lower, upper) = bounding_box(positions);
+    let margin = SVector::<f64, D>::repeat(config.kernel.support());
+    CellGrid::new(lower - margin, upper + margin, config.kernel.support(), config.periodic_x)
+}
+
+fn bounding_box<const D: usize>(positions: &[SVector<f64, D>]) -> (SVector<f64, D>, SVector<f64, D>) {
+    positions.iter().fold((SVector::repeat(f64::MAX), SVector::repeat(f64::MIN)), |(lo, hi), x| (lo.inf(x), hi.sup(x)))
+}
+
+/// Predicts velocities, takes the continuity rate at mid-step, then drifts densities and
+/// positions to the end of the step.
+pub(super) fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &mut Scratch<D>, dt: f64) {
+    let nm = config.newmark;
+    let p = &mut state.particles;
+    let nf = p.n_fluid;
+    scratch.predicted_velocity[..nf]
+        .par_iter_mut()
+        .zip(p.velocity[..nf].par_iter().zip(state.acceleration.par_iter()))
+        .for_each(|(u_p, (u, a))| *u_p = nm.predict_velocity(u, a, dt));
+    scratch.positions.clone_from(&p.position);
+    scratch.positions[..nf]
+        .par_iter_mut()
+        .zip(scratch.predicted_velocity[..nf].par_iter())
+        .for_each(|(x, u_p)| *x = nm.midpoint(x, u_p, dt));
+    wrap_periodic(config, &mut scratch.positions[..nf]);
+    scratch.grid.build(&scratch.positions, nf);
+
+    let (kernel, grid, mid, u_p) =
+        (config.kernel, &scratch.grid, scratch.positions.as_slice(), scratch.predicted_velocity.as_slice());
+    let mass = p.mass.as_slice();
+    scratch.continuity_rate.par_iter_mut().enumerate().for_each(|(i, rate)| {
+        let mut sum = 0.0;
+        let (sum_ref, u_i) = (&mut sum, u_p[i]);
+        // move: the closure holds copies of what it reads (see fluid_rates).
+        grid.for_each_neighbour(mid, &mid[i], move |j, x_ij, r| {
+            if j == i {
+                return;
+            }
+            *sum_ref += continuity::velocity_divergence(mass[j], &(u_i - u_p[j]), &kernel.gradient(&x_ij, r));
+        });
+        *rate = sum;
+    });
+
+    let rates =
+        scratch.continuity_rate.par_iter().zip(state.diffusion.par_iter().zip(state.diffusion_previous.par_iter()));
+    p.density[..nf]
+        .par_iter_mut()
+        .zip(rates)
+        .for_each(|(rho, (c, (d, d_prev)))| *rho = nm.drift_density(*rho, *c, *d, *d_prev, dt));
+    let (positions, velocities) = (&mut p.position[..nf], &p.velocity[..nf]);
+    positions
+        .par_iter_mut()
+        .zip(velocities.par_iter().zip(state.acceleration.par_iter()))
+        .for_each(|(x, (u, a))| *x = nm.predict_position(x, u, a, dt));
+    wrap_periodic(config, &mut p.position[..nf]);
+    std::mem::swap(&mut state.diffusion, &mut state.diffusion_previous);
+}
+
+fn wrap_periodic<const D: usize>(config: &Config<D>, positions: &mut [SVector<f64, D>]) {
+    if let Some(period) = config.periodic_x {
+        positions.par_iter_mut().for_each(|x| x[0] = x[0].rem_euclid(period));
+    }
+}
+
+/// Corrects velocities and positions with the new accelerations (eqs. 37-38).
+pub(super) fn correct<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &Scratch<D>, dt: f64) {
+    let nm = config.newmark;
+    let nf = state.particles.n_fluid;
+    let (positions, velocities) = (&mut state.particles.position[..nf], &mut state.particles.velocity[..nf]);
+    velocities.par_iter_mut().zip(scratch.predicted_velocity.par_iter().zip(state.acceleration.par_iter())).for_each(
+        |(u, (u_p, a))| {
+            *u = nm.correct_velocity(u_p, a, dt);
+        },
+    );
+    if nm.beta != 0.0 {
+        positions
+            .par_iter_mut()
+            .zip(state.acceleration.par_iter())
+            .for_each(|(x, a)| *x = nm.correct_position(x, a, dt));
+        wrap_periodic(config, positions);
+    }
+}
+
+/// Limits for the next step from the state's velocities and accelerations.
+pub(super) fn limits<const D: usize>(config: &Config<D>, state: &State<D>) -> Limits {
+    let p = &state.particles;
+    let max_speed = p.velocity[..p.n_fluid].par_iter().map(|u| u.norm()).reduce(|| 0.0, f64::max);
+    let max_acceleration = state.acceleration.par_iter().map(|a| a.norm()).reduce(|| 0.0, f64::max);
+    let nu = config.laminar_viscosity.then_some(config.nu);
+    Limits::new(&config.factors, config.h, config.eos.c0, max_speed, max_acceleration, nu, config.capillarity)
+}
+
+/// The force evaluation at the state's positions and densities, with `scratch.velocities` as
+/// the velocities of velocity-dependent terms: walls, renormalisation, then accelerations,
+/// density diffusion and the loads on the tank.
+pub(super) fn evaluate<const D: usize>(
+    config: &Config<D>,
+    state: &mut State<D>,
+    scratch: &mut Scratch<D>,
+    kinematics: &TankKinematics,
+    t: f64,
+) {
+    let frame = config.frame(kinematics, t);
+    let p = &mut state.particles;
+    let nf = p.n_fluid;
+    let eos = config.eos;
+    p.pressure[..nf].par_iter_mut().zip(p.density[..nf].par_iter()).for_each(|(pr, rho)| *pr = eos.pressure(*rho));
+    scratch.grid.build(&p.position, nf);
+    extrapolate_walls(config, &frame, p, scratch);
+    let p: &Particles<D> = p;
+    let velocities = &scratch.velocities;
+    scratch.neighbours.par_iter_mut().enumerate().for_each(|(j, n)| *n = Neighbour::of(p, velocities, j));
+    if config.density_diffusion == DensityDiffusion::Renormalised {
+        renormalise(config, p, scratch);
+    }
+    if let Some(csf) = &config.csf {
+        surface_tension_pass(config, csf, p, scratch);
+    }
+    let mut rates = std::mem::take(&mut scratch.rates);
+    let scratch_view: &Scratch<D> = scratch;
+    rates.par_iter_mut().enumerate().for_each(|(i, out)| *out = fluid_rates(config, &frame, p, scratch_view, i));
+    scratch.rates = rates;
+
+    let mut loads = Loads::default();
+    for (i, r) in scratch.rates.iter().enumerate() {
+        state.acceleration[i] = r.acceleration;
+        state.diffusion[i] = r.diffusion;
+        loads.force -= to_world(&(r.wall_acceleration * state.particles.mass[i]));
+        loads.moment += r.wall_moment;
+    }
+    state.loads = loads;
+    state.kinematics = *kinematics;
+}
+
+/// Wall pressure, density and no-slip velocity from the liquid around each wall particle.
+fn extrapolate_walls<const D: usize>(
+    config: &Config<D>,
+    frame: &TankFrame<D>,
+    p: &mut Particles<D>,
+    scratch: &mut Scratch<D>,
+) {
+    let nf = p.n_fluid;
+    let (kernel, grid, velocities) = (&config.kernel, &scratch.grid, &scratch.velocities);
+    // the pairwise force's cohesion the walls do not match (pairwise_force.rs, walls)
+    let pressure_offset = config.pairwise.map_or(0.0, |pairwise| pairwise.wall_pressure_offset::<D>(config.dx));
+    let pr: &Particles<D> = p;
+    (nf..pr.len())
+        .into_par_iter()
+        .map(|w| {
+            let mut sums = WallSums::default();
+            let x_w = &pr.position[w];
+            grid.for_each_fluid_neighbour(&pr.position, x_w, |f, x_wf, r| {
+                sums.add(kernel.value(r), pr.pressure[f], pr.density[f], &x_wf, &velocities[f]);
+            });
+            sums.finish(
+                &frame.body_acceleration(x_w, &SVector::zeros()),
+                &config.eos,
+                config.wall_slip,
+                pressure_offset,
+            )
+        })
+        .collect_into_vec(&mut scratch.walls);
+    for (k, wall) in scratch.walls.iter().enumerate() {
+        p.pressure[nf + k] = wall.pressure;
+        p.density[nf + k] = wall.density;
+        scratch.velocities[nf + k] = wall.velocity;
+    }
+}
+
+/// L_i and the renormalised density gradient of each liquid particle, over liquid neighbours.
+fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &mut Scratch<D>) {
+    let (kernel, grid, neighbours) = (config.kernel, &scratch.grid, scratch.neighbours.as_slice());
+    scratch.renormalised.par_iter_mut().enumerate().for_each(|(i, out)| {
+        let rho_i = neighbours[i].density;
+        let mut sums = renormalisation::Sums::default();
+        let sums_ref = &mut sums;
+        // move: the closure holds copies of what it reads (see fluid_rates).
+        grid.for_each_fluid_neighbour(&p.position, &p.position[i], move |j, x_ij, r| {
+            if j != i {
+                let n = &neighbours[j];
+                sums_ref.add(&x_ij, kernel.gradient_factor(r), n.volume, rho_i, n.density);
+            }
+        });
+        *out = renormalisation::finish(&sums);
+    });
+    scratch
+        .neighbours
+        .par_iter_mut()
+        .zip(scratch.renormalised.par_iter())
+        .for_each(|(n, r)| n.density_gradient = r.density_gradient);
+}
+
+/// The three CSF gathers into `scratch.csf.acceleration`.
+fn surface_tension_pass<const D: usize>(config: &Config<D>, csf: &Csf, p: &Particles<D>, scratch: &mut Scratch<D>) {
+    let buffers = &mut scratch.csf;
+    let nb = Neighbourhood {
+        grid: &scratch.grid,
+        kernel: &config.kernel,
+        positions: &p.position,
+        mass: &p.mass,
+        density: &p.density,
+        n_fluid: p.n_fluid,
+    };
+    buffers.normals.par_iter_mut().enumerate().for_each(|(i, out)| *out = surface_tension::normals(csf, &nb, i));
+    let normals = &buffers.normals;
+    buffers
+        .smoothed
+        .par_iter_mut()
+        .enumerate()
+        .for_each(|(i, out)| *out = surface_tension::smoothed(csf, &nb, normals, i));
+    let smoothed = &buffers.smoothed;
+    buffers
+        .acceleration
+        .par_iter_mut()
+        .enumerate()
+        .for_each(|(i, out)| *out = surface_tension::csf_acceleration(csf, &nb, normals, smoothed, i));
+}
+
+/// Eq. 16 and the delta-SPH rate of liquid particle i, and what its wall neighbours take.
+fn fluid_rates<const D: usize>(
+    config: &Config<D>,
+    frame: &TankFrame<D>,
+    p: &Particles<D>,
+    scratch: &Scratch<D>,
+    i: usize,
+) -> Rates<D> {
+    let nf = p.n_fluid;
+    let (kernel, neighbours) = (config.kernel, scratch.neighbours.as_slice());
+    let (h, c0, nu, alpha) = (config.h, config.eos.c0, config.nu, config.alpha);
+    let eta2 = viscosity::REGULARISER * h * h;
+    let (pressure, artificial, laminar, diffusion) =
+        (config.pressure, config.artificial_viscosity, config.laminar_viscosity, config.density_diffusion);
+    let laminar_walls = laminar && config.wall_slip != WallSlip::FreeSlip;
+    let pairwise = config.pairwise;
+    let (x_i, me) = (p.position[i], neighbours[i]);
+    let (u_i, rho_i, m_i, reference) = (me.velocity, me.density, me.mass, config.reference_point);
+    let inv_rho_i = 1.0 / rho_i;
+    let mut rates = Rates::default();
+    let sums = &mut rates;
+    // A move closure holds its own copies of these constants, which the compiler keeps in
+    // registers; through captured references it would reload them at every pair.
+    scratch.grid.for_each_neighbour(&p.position, &x_i, move |j, x_ij, r| {
+        if j == i {
+            return;
+        }
+        let rates = &mut *sums;
+        let n = &neighbours[j];
+        let is_wall = j >= nf;
+        let f = kernel.gradient_factor(r);
+        let u_ij = u_i - n.velocity;
+        // One division serves both viscous terms: 1/((r^2 + eta^2) rho_ij) and, times rho_ij,
+        // 1/(r^2 + eta^2).
+        let rho_ij = 0.5 * (rho_i + n.density);
+        let inv_r2_rho = 1.0 / ((r * r + eta2) * rho_ij);
+        let mut grad_coefficient = 0.0;
+        if pressure {
+            grad_coefficient += momentum::pressure_coefficient(n.mass, me.p_over_rho2, n.p_over_rho2);
+        }
+        if artificial {
+            // Walls are at rest in the tank frame. Choosing the scalar u . x rather than the
+            // vector u: without AVX a vector select costs 7 instructions.
+            let approach = if is_wall { u_i.dot(&x_ij) } else { u_ij.dot(&x_ij) };
+            grad_coefficient -= n.mass * viscosity::artificial_viscosity(alpha, c0, h, approach, inv_r2_rho);
+        }
+        let mut acc = x_ij * (f * grad_coefficient);
+        if laminar && (laminar_walls || !is_wall) {
+            acc += u_ij
+                * viscosity::laminar_viscosity_coefficient(nu, n.volume, n.mass * inv_rho_i, f, r, inv_r2_rho * rho_ij);
+        }
+        if let Some(pairwise) = &pairwise {
+            acc += pairwise.pair_acceleration(is_wall, &x_ij, r, m_i);
+        }
+        if is_wall {
+            rates.wall_acceleration += acc;
+            let arm = to_world(&(x_i - x_ij)) - reference;
+            rates.wall_moment += arm.cross(&to_world(&(-acc * m_i)));
+        } else if diffusion != DensityDiffusion::Off {
+            let psi = continuity::psi(diffusion, rho_i, n.density, &me.density_gradient, &n.density_gradient, &x_ij);
+            rates.diffusion += continuity::diffusion_pair(psi, f, n.volume);
+        }
+        rates.acceleration += acc;
+    });
+    rates.acceleration += frame.body_acceleration(&x_i, &u_i);
+    if config.csf.is_some() {
+        rates.acceleration += scratch.csf.acceleration[i];
+    }
+    rates.diffusion = continuity::diffusion_rate(config.delta, h, c0, rates.diffusion);
+    rates
+}

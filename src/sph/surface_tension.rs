@@ -1,0 +1,225 @@
+//! Continuum surface force (Brackbill et al. 1992), docs/formulation.md eqs. 25-36, and its
+//! divergence form, eq. 40. Three gathers per liquid particle, run only when a CSF model is on:
+//! normals and the surface flag, then the smoothed normal with the contact angle, then the
+//! curvature and the acceleration.
+//!
+//! Signs: with grad_i W_ij = F x_ij (F < 0), -sum_j grad_i W_ij V_j points out of the liquid, so
+//! n_i (eq. 25) is the outward normal; eq. 33 is then +div n, which is +1/R on a convex 2D
+//! droplet, and the force must be -sigma kappa n to pull it inward (eqs. 36 and 40 with the sign
+//! that makes tests/surface_tension.rs pass; eq. 36 as printed has the opposite sign).
+//!
+//! The surface delta: the force per unit volume sigma kappa n delta_s must add up, across the
+//! interface, to the pressure jump that the momentum equation's pressure term holds against it.
+//! That term, -sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2) grad W_ij, gives a particle at a uniform
+//! pressure P the outward push 2 P g_i / rho_i, with g_i = -sum_j grad W_ij V_j over the liquid
+//! and the walls (the colour gradient; a wall is liquid to it, as to the pressure term), on every
+//! particle within a kernel support of the surface, not on the surface particles alone. So the
+//! surface particles carry n delta_s = 2 sum_j g_j W_ij V_j / sum_k W_jk V_k over those
+//! particles j, each g_j shared among the surface particles k in its reach: the force summed
+//! across the interface is then sigma kappa times what the pressure term sums to, P = sigma
+//! kappa in equilibrium whatever the particle arrangement. (The renormalised normal of eq. 25
+//! on the surface particles alone integrates to 0.8-0.9 across the interface, and less as the
+//! surface layers pack closer.) The force keeps eq. 36's direction, the smoothed normal.
+//!
+//! Walls are liquid to eq. 25 too: a free surface meeting a wall has then no spurious normal
+//! component into it, and the contact angle (eqs. 27-32) turns the normal from there. Within
+//! the blending distance of eq. 31 the force loses its component along the wall normal, by the
+//! weight alpha+: the wall carries that load, and pressing the contact line into a free-slip
+//! wall only squeezes the liquid out along it (a film that spreads the droplet).
+
+use crate::sph::contact_angle::{self, ContactAngle};
+use crate::sph::kernel::WendlandC2;
+use crate::sph::linalg;
+use crate::sph::neighbours::CellGrid;
+use crate::sph::renormalisation::SINGULAR_DETERMINANT;
+use nalgebra::{SMatrix, SVector};
+
+/// Which normal the force follows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Form {
+    /// Eq. 36: Shepard-smoothed normals, the contact angle at the walls.
+    ContactAngle,
+    /// Eq. 40: the renormalised normals as they are, no wall treatment.
+    Divergence,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct Csf {
+    pub form: Form,
+    pub sigma: f64,
+    pub threshold: f64,
+    pub contact_angle: ContactAngle,
+}
+
+/// What the first gather finds around liquid particle i.
+#[derive(Clone, Copy, Debug)]
+pub struct Normals<const D: usize> {
+    /// Eq. 25, outward.
+    pub normal: SVector<f64, D>,
+    /// The colour gradient g_i over liquid and wall neighbours (module doc), outward.
+    pub colour_gradient: SVector<f64, D>,
+    /// Smallest eigenvalue of B_i over liquid and wall neighbours: a wall is not a free surface.
+    pub min_eigenvalue: f64,
+    pub wall: contact_angle::WallNormalSums<D>,
+}
+
+/// What the second gather gives a particle within a kernel support of a surface particle;
+/// zero elsewhere.
+#[derive(Clone, Copy, Debug)]
+pub struct Smoothed<const D: usize> {
+    /// lambda_i <= threshold: the particle enters the sums of eq. 33 and carries the force.
+    pub surface: bool,
+    /// sum_j W_ij V_j over the surface neighbours j: how the particle's share of the surface
+    /// delta is split among them.
+    pub reach: f64,
+    /// Unit normal the force follows: eq. 26's direction (eq. 25's in the divergence form).
+    pub direction: SVector<f64, D>,
+    /// Unit normal the curvature is taken of: eq. 32's direction (eq. 25's in the divergence
+    /// form); zero where no surface particle is in reach.
+    pub curvature_normal: SVector<f64, D>,
+}
+
+impl<const D: usize> Default for Normals<D> {
+    fn default() -> Self {
+        Self {
+            normal: SVector::zeros(),
+            colour_gradient: SVector::zeros(),
+            min_eigenvalue: 0.0,
+            wall: contact_angle::WallNormalSums::default(),
+        }
+    }
+}
+
+impl<const D: usize> Default for Smoothed<D> {
+    fn default() -> Self {
+        Self { surface: false, reach: 0.0, direction: SVector::zeros(), curvature_normal: SVector::zeros() }
+    }
+}
+
+/// Buffers of the three gathers, one entry per liquid particle.
+#[derive(Clone, Debug, Default)]
+pub struct Buffers<const D: usize> {
+    pub normals: Vec<Normals<D>>,
+    pub smoothed: Vec<Smoothed<D>>,
+    pub acceleration: Vec<SVector<f64, D>>,
+}
+
+impl<const D: usize> Buffers<D> {
+    pub fn new(n_fluid: usize) -> Self {
+        Self {
+            normals: vec![Normals::default(); n_fluid],
+            smoothed: vec![Smoothed::default(); n_fluid],
+            acceleration: vec![SVector::zeros(); n_fluid],
+        }
+    }
+
+    pub fn memory_bytes(&self) -> usize {
+        self.normals.capacity() * size_of::<Normals<D>>()
+            + self.smoothed.capacity() * size_of::<Smoothed<D>>()
+            + self.acceleration.capacity() * size_of::<SVector<f64, D>>()
+    }
+}
+
+/// The particles the gathers read.
+pub struct Neighbourhood<'a, const D: usize> {
+    pub grid: &'a CellGrid<D>,
+    pub kernel: &'a WendlandC2<D>,
+    pub positions: &'a [SVector<f64, D>],
+    pub mass: &'a [f64],
+    pub density: &'a [f64],
+    pub n_fluid: usize,
+}
+
+impl<const D: usize> Neighbourhood<'_, D> {
+    /// V_j = m_j / rho_j.
+    fn volume(&self, j: usize) -> f64 {
+        self.mass[j] / self.density[j]
+    }
+}
+
+/// First gather: the colour gradient and B_i over liquid and wall neighbours, eq. 25 from
+/// them, the surface test on B_i, and the wall sums of eq. 27.
+pub fn normals<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, i: usize) -> Normals<D> {
+    let mut b = SMatrix::<f64, D, D>::zeros();
+    let mut colour_gradient = SVector::<f64, D>::zeros();
+    let mut wall = contact_angle::WallNormalSums::default();
+    nb.grid.for_each_neighbour(nb.positions, &nb.positions[i], |j, x_ij, r| {
+        if j == i {
+            return;
+        }
+        let grad_v = x_ij * (nb.kernel.gradient_factor(r) * nb.volume(j));
+        b -= x_ij * grad_v.transpose();
+        colour_gradient -= grad_v;
+        if j >= nb.n_fluid && csf.form == Form::ContactAngle {
+            wall.add(&grad_v, r);
+        }
+    });
+    let l = linalg::inverse(&b, SINGULAR_DETERMINANT).unwrap_or_else(SMatrix::identity);
+    // eq. 25: n_i = -L_i sum_j grad W_ij V_j
+    Normals { normal: l * colour_gradient, colour_gradient, min_eigenvalue: linalg::min_eigenvalue_symmetric(&b), wall }
+}
+
+/// Second gather: eq. 26 over the surface neighbours, then eqs. 27-32 near a wall.
+pub fn smoothed<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, normals: &[Normals<D>], i: usize) -> Smoothed<D> {
+    let is_surface = |j: usize| normals[j].min_eigenvalue <= csf.threshold;
+    let (mut sum, mut weight) = (SVector::<f64, D>::zeros(), 0.0);
+    nb.grid.for_each_fluid_neighbour(nb.positions, &nb.positions[i], |j, _, r| {
+        if is_surface(j) {
+            let w = nb.kernel.value(r) * nb.volume(j);
+            sum += normals[j].normal * w;
+            weight += w;
+        }
+    });
+    if weight == 0.0 {
+        return Smoothed::default();
+    }
+    let normal = match csf.form {
+        Form::Divergence => normals[i].normal,
+        // eq. 26: n~_i = sum_j n_j W_ij V_j / sum_j W_ij V_j (the seed's n_i is n_j)
+        Form::ContactAngle => sum / weight,
+    };
+    let direction = normal.try_normalize(f64::MIN_POSITIVE).unwrap_or_else(SVector::zeros);
+    let curvature_normal = match csf.form {
+        Form::Divergence => direction,
+        Form::ContactAngle => csf.contact_angle.prescribe(&direction, &normals[i].wall, nb.kernel.h()),
+    };
+    Smoothed { surface: is_surface(i), reach: weight, direction, curvature_normal }
+}
+
+/// Third gather: eqs. 33-34 over the surface neighbours of a surface particle, its share of
+/// the surface delta and the force of eq. 36 or 40, less its wall-normal part near a wall
+/// (module doc); zero off the surface.
+pub fn csf_acceleration<const D: usize>(
+    csf: &Csf,
+    nb: &Neighbourhood<D>,
+    normals: &[Normals<D>],
+    smoothed: &[Smoothed<D>],
+    i: usize,
+) -> SVector<f64, D> {
+    let s_i = &smoothed[i];
+    if !s_i.surface {
+        return SVector::zeros();
+    }
+    let (mut kappa, mut shepard, mut delta) = (0.0, 0.0, SVector::<f64, D>::zeros());
+    nb.grid.for_each_fluid_neighbour(nb.positions, &nb.positions[i], |j, x_ij, r| {
+        let s_j = &smoothed[j];
+        let w = nb.volume(j) * nb.kernel.value(r);
+        if s_j.surface {
+            // eq. 33: kappa_i = sum_j V_j (n^_j - n^_i) . grad W_ij
+            kappa += nb.volume(j)
+                * (s_j.curvature_normal - s_i.curvature_normal).dot(&(x_ij * nb.kernel.gradient_factor(r)));
+            // eq. 34: L_i = sum_j V_j W_ij
+            shepard += w;
+        }
+        if s_j.reach > 0.0 {
+            delta += normals[j].colour_gradient * (2.0 * w / s_j.reach);
+        }
+    });
+    // eq. 36 / eq. 40: a_i = -(sigma / rho_i) kappa*_i n_i delta_s, kappa* = kappa / L (the sign
+    // and n_i delta_s: module doc)
+    let a = s_i.direction * (-csf.sigma / nb.density[i] * kappa / shepard * delta.dot(&s_i.direction));
+    match csf.contact_angle.wall_normal(&normals[i].wall, nb.kernel.h()) {
+        Some((alpha, n_w)) if csf.form == Form::ContactAngle => a - n_w * (alpha * a.dot(&n_w)),
+        _ => a,
+    }
+}

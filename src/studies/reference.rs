@@ -1,0 +1,174 @@
+//! Analytic solutions and experimental data the validation compares against
+//! (shared/reference/analytic.md, shared/reference/dam_break.md).
+
+use std::f64::consts::PI;
+
+/// omega_n of the n-th linear sloshing mode (eq. 68): the scene's estimate, which `auto` decides by.
+pub use crate::scene::dimensionless::sloshing_frequency;
+
+/// omega_n of a free 2D droplet's mode n, small amplitude, inviscid: omega^2 = (n^3 - n) sigma / (rho R^3).
+pub fn droplet_frequency_2d(n: usize, sigma: f64, rho: f64, radius: f64) -> f64 {
+    let n = n as f64;
+    ((n.powi(3) - n) * sigma / (rho * radius.powi(3))).sqrt()
+}
+
+/// The radius of a circular cap (2D) of area A and contact angle theta through the liquid:
+/// A = R^2 (theta - sin theta cos theta).
+pub fn circular_cap_radius(theta: f64, area: f64) -> f64 {
+    (area / (theta - theta.sin() * theta.cos())).sqrt()
+}
+
+/// Z^D / V of a circular cap (2D, area A = R^2 (theta - sin theta cos theta)) or a spherical
+/// cap (3D, V = pi/3 R^3 (2 + cos theta)(1 - cos theta)^2) of contact angle theta through the
+/// liquid, Z the height of its centroid above the base: 4 R sin^3 theta / (3 (2 theta - sin
+/// 2 theta)) - R cos theta (2D), H (4 R - H) / (4 (3 R - H)) with H = R (1 - cos theta) (3D).
+/// It rises monotonically from 0 to 1/pi (2D) or 3/(4 pi) (3D) as theta goes from 0 to pi.
+pub fn cap_centroid_ratio<const D: usize>(theta: f64) -> f64 {
+    let (s, c) = theta.sin_cos();
+    if D == 2 {
+        let z = 4.0 * s.powi(3) / (3.0 * (2.0 * theta - (2.0 * theta).sin())) - c;
+        z * z / (theta - s * c)
+    } else {
+        let h = 1.0 - c;
+        let z = h * (4.0 - h) / (4.0 * (3.0 - h));
+        z.powi(3) / (PI / 3.0 * (2.0 + c) * h * h)
+    }
+}
+
+/// The contact angle of a cap whose centroid is Z above its base and whose volume (area in 2D)
+/// is V, by bisection on `cap_centroid_ratio`.
+pub fn cap_angle<const D: usize>(centroid_height: f64, volume: f64) -> f64 {
+    let target = centroid_height.powi(D as i32) / volume;
+    let (mut lo, mut hi) = (1e-6, PI);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if cap_centroid_ratio::<D>(mid) < target { lo = mid } else { hi = mid }
+    }
+    0.5 * (lo + hi)
+}
+
+/// m_n / m_liq = 8 tanh(k_n h) / (k_n^3 L^2 h) for odd n (even modes give no net force).
+pub fn sloshing_mass_fraction(n: usize, length: f64, depth: f64) -> f64 {
+    if n.is_multiple_of(2) {
+        return 0.0;
+    }
+    let k = n as f64 * PI / length;
+    8.0 * (k * depth).tanh() / (k.powi(3) * length * length * depth)
+}
+
+/// Undamped angular frequencies (lower, upper) of a structure (mass M, stiffness K) carrying a
+/// tank whose liquid is the first-mode equivalent mechanical model (analytic.md; Graham &
+/// Rodriguez 1952): m_0 = m_liq - m_1 moves with the tank, m_1 rides on a spring
+/// k_1 = m_1 omega_1^2. With y the sloshing mass's displacement relative to the tank,
+/// (M + m_liq) x'' + m_1 y'' + K x = 0 and m_1 (x'' + y'') + k_1 y = 0, so omega^2 solves
+/// m_1 (M + m_0) omega^4 - (K m_1 + k_1 (M + m_liq)) omega^2 + K k_1 = 0.
+pub fn tuned_damper_frequencies(
+    mass: f64,
+    stiffness: f64,
+    liquid_mass: f64,
+    sloshing_mass: f64,
+    sloshing_frequency: f64,
+) -> (f64, f64) {
+    let k1 = sloshing_mass * sloshing_frequency * sloshing_frequency;
+    let a = sloshing_mass * (mass + liquid_mass - sloshing_mass);
+    let b = stiffness * sloshing_mass + k1 * (mass + liquid_mass);
+    let root = (b * b - 4.0 * a * stiffness * k1).sqrt();
+    (((b - root) / (2.0 * a)).sqrt(), ((b + root) / (2.0 * a)).sqrt())
+}
+
+/// Amplitude of the horizontal force under surge x = X sin(Omega t) from linear potential
+/// theory, undamped: X Omega^2 [m_liq + sum_{n odd} m_n Omega^2 / (omega_n^2 - Omega^2)], with
+/// the omega_n of a free contact line (whose mode shapes, and so m_n, do not depend on sigma).
+/// Returns (total, sloshing part).
+pub fn surge_force_amplitude(
+    length: f64,
+    depth: f64,
+    g: f64,
+    sigma_over_rho: f64,
+    liquid_mass: f64,
+    displacement: f64,
+    omega: f64,
+) -> (f64, f64) {
+    let sloshing: f64 = (1..400)
+        .step_by(2)
+        .map(|n| {
+            let w_n = sloshing_frequency(n, length, depth, g, sigma_over_rho);
+            liquid_mass * sloshing_mass_fraction(n, length, depth) * omega * omega / (w_n * w_n - omega * omega)
+        })
+        .sum();
+    let acceleration = displacement * omega * omega;
+    (acceleration * (liquid_mass + sloshing), acceleration * sloshing)
+}
+
+/// Body-force-driven Poiseuille flow between plates y = 0 and y = L from rest
+/// (eq. 74; Morris, Fox & Zhu 1997, their eq. 22).
+pub fn poiseuille_velocity(y: f64, t: f64, width: f64, nu: f64, force: f64) -> f64 {
+    let l = width;
+    let steady = force / (2.0 * nu) * y * (l - y);
+    let transient: f64 = (0..400)
+        .map(|n| {
+            let m = (2 * n + 1) as f64;
+            4.0 * force * l * l / (nu * PI.powi(3) * m.powi(3))
+                * (m * PI * y / l).sin()
+                * (-(m * m) * PI * PI * nu * t / (l * l)).exp()
+        })
+        .sum();
+    steady - transient
+}
+
+/// Surge front (T, Z) of Martin & Moyce (1952), n^2 = 2, a = 2.25 in (Phil. Trans. R. Soc. A 244,
+/// Fig. 3); Z = z/a, T = t sqrt(2 g / a).
+pub const MARTIN_MOYCE_2_25_IN: [(f64, f64); 9] = [
+    (0.832, 1.217),
+    (1.219, 1.474),
+    (1.997, 2.292),
+    (2.547, 2.995),
+    (3.345, 4.134),
+    (4.034, 4.944),
+    (4.418, 5.881),
+    (5.091, 6.980),
+    (5.685, 7.945),
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn matches_the_tabulated_tank_lengths() {
+        // analytic.md: water, f1 = 10 Hz, h/L = 0.5 -> L = 11.29 mm with capillarity, 7.16 mm without.
+        let f = |l: f64, s: f64| sloshing_frequency(1, l, 0.5 * l, 9.81, s) / (2.0 * PI);
+        assert!((f(11.29e-3, 0.0728 / 998.0) - 10.0).abs() < 0.01);
+        assert!((f(7.16e-3, 0.0) - 10.0).abs() < 0.01);
+    }
+
+    /// Tuned as K = (M + m_liq) omega_1^2 the quartic factors: omega^2 = omega_1^2 / (1 -+ sqrt(mu)),
+    /// mu = m_1 / (M + m_liq), the split f_1 (1 +- sqrt(mu) / 2) of analytic.md to first order.
+    #[test]
+    fn a_tuned_damper_splits_the_resonance_by_the_root_of_the_mass_ratio() {
+        let (mass, liquid, sloshing, omega_1) = (1.0, 0.06, 0.04, 60.0);
+        let mu: f64 = sloshing / (mass + liquid);
+        let (lower, upper) =
+            tuned_damper_frequencies(mass, (mass + liquid) * omega_1 * omega_1, liquid, sloshing, omega_1);
+        assert!((lower / (omega_1 / (1.0 + mu.sqrt()).sqrt()) - 1.0).abs() < 1e-12);
+        assert!((upper / (omega_1 / (1.0 - mu.sqrt()).sqrt()) - 1.0).abs() < 1e-12);
+    }
+
+    /// A half disc (theta = 90 deg) of radius 1: centroid 4/(3 pi), A = pi/2; a half ball:
+    /// centroid 3/8, V = 2 pi/3 (textbook centroids).
+    #[test]
+    fn cap_angle_inverts_the_half_disc_and_half_ball() {
+        assert!((cap_angle::<2>(4.0 / (3.0 * PI), PI / 2.0) - PI / 2.0).abs() < 1e-9);
+        assert!((cap_angle::<3>(3.0 / 8.0, 2.0 * PI / 3.0) - PI / 2.0).abs() < 1e-9);
+        // The full disc and ball (theta = pi) sit with their centres 1 above the floor.
+        assert!((cap_angle::<2>(1.0, PI) - PI).abs() < 1e-6);
+        assert!((cap_angle::<3>(1.0, 4.0 * PI / 3.0) - PI).abs() < 1e-6);
+    }
+
+    #[test]
+    fn poiseuille_starts_at_rest_and_reaches_the_parabola() {
+        let (l, nu, f) = (1e-3, 1e-6, 2e-4);
+        assert!(poiseuille_velocity(0.5 * l, 0.0, l, nu, f).abs() < 1e-6 * 2.5e-5);
+        assert!((poiseuille_velocity(0.5 * l, 10.0, l, nu, f) - 2.5e-5).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,31 @@
+//! The example scenes under examples/scenes, which the validation tests and studies start from,
+//! read from the source tree at run time (studies run from the repository).
+
+use crate::scene::Scene;
+use std::path::PathBuf;
+
+/// examples/scenes/NAME.toml.
+pub fn path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("examples/scenes").join(format!("{name}.toml"))
+}
+
+/// One of the scenes under examples/scenes, by file stem.
+pub fn example_scene(name: &str) -> Scene {
+    Scene::from_file(&path(name)).unwrap_or_else(|e| panic!("examples/scenes/{name}.toml: {e}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::run::bench;
+
+    /// The benchmark builds its scenes in code, so that the shipped CLI needs no scene files:
+    /// they are the example scenes.
+    #[test]
+    fn bench_scenes_are_the_example_scenes() {
+        let mut dam_break = example_scene("dam_break");
+        dam_break.numerics.dx = dam_break.fill.column_length.unwrap() / 100.0;
+        assert_eq!(bench::dam_break_2d(), dam_break);
+        assert_eq!(bench::forced_surge_2d(), example_scene("forced_surge"));
+    }
+}

@@ -1,0 +1,326 @@
+//! The validation cases as measurements: each runs a scene and returns the numbers that are
+//! compared with a reference (shared/reference). The tests assert on them at coarse
+//! resolution; `examples/validation_study.rs` runs them on resolution ladders for docs/.
+
+use crate::cosim::analysis;
+use crate::run::diagnostics::Observer;
+use crate::run::simulation::Simulation;
+use crate::run::standalone::{output_times, prescribed};
+use crate::scene::{Motion, Scene};
+use crate::solver::{Solver, SolverError};
+use crate::studies::reference;
+
+/// Steps a simulation of the scene through its output times, calling `sample` with its solver
+/// at each; D must be the scene's dimension.
+pub fn sample<const D: usize, T>(
+    scene: &Scene,
+    mut sample: impl FnMut(&Solver<D>) -> T,
+) -> Result<Vec<T>, SolverError> {
+    let kinematics = prescribed(scene);
+    let mut sim = Simulation::new(scene, kinematics(0.0))?;
+    fn solver<'a, const D: usize>(sim: &'a Simulation, scene: &Scene) -> Result<&'a Solver<D>, SolverError> {
+        sim.solver::<D>().ok_or(SolverError::Dimension { scene: scene.dimension, solver: D })
+    }
+    let mut out = vec![sample(solver(&sim, scene)?)];
+    for t in output_times(scene).into_iter().skip(1) {
+        sim.advance_to(t, &kinematics)?;
+        out.push(sample(solver(&sim, scene)?));
+    }
+    Ok(out)
+}
+
+fn vertical_gravity(scene: &Scene) -> f64 {
+    -scene.fluid.gravity[2]
+}
+
+/// A tank at rest, averaged over the outputs from `settled_from` on.
+#[derive(Clone, Debug)]
+pub struct Hydrostatic {
+    /// Floor pressure / (rho0 g H) - 1, middle half of the floor.
+    pub floor_pressure_error: f64,
+    /// Vertical force / weight - 1.
+    pub vertical_force_error: f64,
+    /// Moment about the tank origin / (weight x L/2) - 1: the weight acts at mid-length.
+    pub moment_error: f64,
+    /// Largest liquid speed / sqrt(g H).
+    pub max_velocity: f64,
+    /// Whether the liquid mass stayed the same to the last bit.
+    pub mass_constant: bool,
+}
+
+pub fn hydrostatic<const D: usize>(scene: &Scene, settled_from: f64) -> Result<Hydrostatic, SolverError> {
+    let g = vertical_gravity(scene);
+    let observer = Observer::new(scene);
+    let samples = sample::<D, _>(scene, |s| {
+        let d = observer.observe(s);
+        let p = &s.state().particles;
+        let bottom: Vec<usize> = p
+            .fluid()
+            .filter(|&i| {
+                p.position[i][D - 1] < scene.numerics.dx && (p.position[i][0] / scene.tank.length - 0.5).abs() < 0.25
+            })
+            .collect();
+        // The bottom layer's pressure taken down to z = 0.
+        let floor = bottom.iter().map(|&i| p.pressure[i] + p.density[i] * g * p.position[i][D - 1]).sum::<f64>()
+            / bottom.len() as f64;
+        (d.time, floor, -d.force.z, d.max_velocity, d.fluid_mass, d.moment.y)
+    })?;
+    let settled: Vec<_> = samples.iter().filter(|s| s.0 >= settled_from - 1e-9).collect();
+    let n = settled.len() as f64;
+    let weight = samples[0].4 * g;
+    Ok(Hydrostatic {
+        floor_pressure_error: settled.iter().map(|s| s.1).sum::<f64>()
+            / n
+            / (scene.fluid.density * g * scene.fill.height)
+            - 1.0,
+        vertical_force_error: settled.iter().map(|s| s.2).sum::<f64>() / n / weight - 1.0,
+        moment_error: settled.iter().map(|s| s.5).sum::<f64>() / n / (weight * 0.5 * scene.tank.length) - 1.0,
+        max_velocity: settled.iter().map(|s| s.3).fold(0.0, f64::max) / (g * scene.fill.height).sqrt(),
+        mass_constant: samples.iter().all(|s| s.4 == samples[0].4),
+    })
+}
+
+/// (T, Z, Z_exp): the dimensionless time, the front measured and the experiment's.
+pub type FrontPoint = (f64, f64, f64);
+
+/// Dam-break front against Martin & Moyce at their points with 1 <= T <= 3: (T, Z, Z_exp),
+/// and the steps the run took.
+pub fn dam_break_front(scene: &Scene) -> Result<(Vec<FrontPoint>, u64), SolverError> {
+    let a = scene.fill.column_length.expect("a dam-break scene has a column");
+    let g = vertical_gravity(scene);
+    let mut steps = 0;
+    let series = sample::<2, _>(scene, |s| {
+        let p = &s.state().particles;
+        let front = p.fluid().map(|i| p.position[i][0]).fold(f64::MIN, f64::max);
+        steps = s.state().steps;
+        (s.time() * (2.0 * g / a).sqrt(), front / a)
+    })?;
+    let at = |t: f64| {
+        let k = series.partition_point(|&(ti, _)| ti < t);
+        let ((t0, z0), (t1, z1)) = (series[k - 1], series[k]);
+        z0 + (z1 - z0) * (t - t0) / (t1 - t0)
+    };
+    Ok((
+        reference::MARTIN_MOYCE_2_25_IN
+            .iter()
+            .filter(|(t, _)| (1.0..=3.0).contains(t))
+            .map(|&(t, z)| (t, at(t), z))
+            .collect(),
+        steps,
+    ))
+}
+
+/// First-mode free decay: (measured omega, linear theory omega, damping ratio), read off the
+/// swing of the liquid's centre of mass.
+pub fn free_decay<const D: usize>(scene: &Scene) -> Result<(f64, f64, f64), SolverError> {
+    let series = sample::<D, _>(scene, |s| {
+        let p = &s.state().particles;
+        let m: f64 = p.fluid().map(|i| p.mass[i]).sum();
+        (s.time(), p.fluid().map(|i| p.mass[i] * p.position[i][0]).sum::<f64>() / m)
+    })?;
+    let (t, x): (Vec<f64>, Vec<f64>) = series.into_iter().unzip();
+    let (omega, zeta) = analysis::damped_frequency(&t, &x).unwrap_or((f64::NAN, f64::NAN));
+    Ok((
+        omega,
+        reference::sloshing_frequency(
+            1,
+            scene.tank.length,
+            scene.fill.height,
+            vertical_gravity(scene),
+            scene.resolve().sigma_over_rho,
+        ),
+        zeta,
+    ))
+}
+
+/// Centre of mass and equivalent radius (of the circle or sphere of the liquid's volume at rest
+/// density) of a droplet.
+fn droplet_centre_radius<const D: usize>(s: &Solver<D>) -> (nalgebra::SVector<f64, D>, f64) {
+    let p = &s.state().particles;
+    let mass: f64 = p.fluid().map(|i| p.mass[i]).sum();
+    let centre = p.fluid().map(|i| p.position[i] * p.mass[i]).sum::<nalgebra::SVector<f64, D>>() / mass;
+    let volume = mass / s.config().eos.rho0;
+    let radius = if D == 2 {
+        (volume / std::f64::consts::PI).sqrt()
+    } else {
+        (3.0 * volume / (4.0 * std::f64::consts::PI)).cbrt()
+    };
+    (centre, radius)
+}
+
+/// A free droplet relaxed to rest: the pressure inside against Laplace's sigma/R (2D) or
+/// 2 sigma/R (3D).
+#[derive(Clone, Debug)]
+pub struct Laplace {
+    pub radius: f64,
+    /// Mean pressure of the particles within R/2 of the centre, averaged over the outputs from
+    /// `settled_from` on.
+    pub pressure_jump: f64,
+    pub expected: f64,
+    /// Largest liquid speed over the same outputs (the parasitic currents).
+    pub max_velocity: f64,
+    /// Largest and smallest distance of the outermost particles from the centre, over R, at the end.
+    pub outer_radius_range: (f64, f64),
+}
+
+impl Laplace {
+    pub fn error(&self) -> f64 {
+        self.pressure_jump / self.expected - 1.0
+    }
+}
+
+pub fn laplace<const D: usize>(scene: &Scene, settled_from: f64) -> Result<Laplace, SolverError> {
+    let samples = sample::<D, _>(scene, |s| {
+        let (centre, radius) = droplet_centre_radius(s);
+        let p = &s.state().particles;
+        let inner: Vec<usize> = p.fluid().filter(|&i| (p.position[i] - centre).norm() < 0.5 * radius).collect();
+        let pressure = inner.iter().map(|&i| p.pressure[i]).sum::<f64>() / inner.len() as f64;
+        let speed = p.fluid().map(|i| p.velocity[i].norm()).fold(0.0, f64::max);
+        let distances: Vec<f64> = p.fluid().map(|i| (p.position[i] - centre).norm() / radius).collect();
+        (s.time(), radius, pressure, speed, distances)
+    })?;
+    let settled: Vec<_> = samples.iter().filter(|s| s.0 >= settled_from - 1e-9).collect();
+    let radius = samples[0].1;
+    // The outermost particles: those beyond R - dx.
+    let shell = 1.0 - scene.numerics.dx / radius;
+    let last = &samples[samples.len() - 1].4;
+    let outer = last.iter().filter(|&&d| d > shell);
+    Ok(Laplace {
+        radius,
+        pressure_jump: settled.iter().map(|s| s.2).sum::<f64>() / settled.len() as f64,
+        expected: (D - 1) as f64 * scene.surface_tension.sigma / radius,
+        max_velocity: settled.iter().map(|s| s.3).fold(0.0, f64::max),
+        outer_radius_range: (outer.clone().copied().fold(0.0, f64::max), outer.copied().fold(f64::MAX, f64::min)),
+    })
+}
+
+/// Mode-2 oscillation of a free 2D droplet, read off the swing of its second moment
+/// sum m (x^2 - z^2): (measured omega, omega_2 of (n^3 - n) sigma / (rho R^3), damping ratio).
+pub fn droplet_oscillation(scene: &Scene) -> Result<(f64, f64, f64), SolverError> {
+    let series = sample::<2, _>(scene, |s| {
+        let (centre, radius) = droplet_centre_radius(s);
+        let p = &s.state().particles;
+        let moment = p.fluid().map(|i| {
+            let d = p.position[i] - centre;
+            p.mass[i] * (d[0] * d[0] - d[1] * d[1])
+        });
+        (s.time(), moment.sum::<f64>(), radius)
+    })?;
+    let radius = series[0].2;
+    let (t, v): (Vec<f64>, Vec<f64>) = series.into_iter().map(|(t, v, _)| (t, v)).unzip();
+    let (omega, zeta) = analysis::damped_frequency(&t, &v).unwrap_or((f64::NAN, f64::NAN));
+    Ok((omega, reference::droplet_frequency_2d(2, scene.surface_tension.sigma, scene.fluid.density, radius), zeta))
+}
+
+/// Contact angle [radians] of particles of volumes V_i at heights z_i above the floor, taken as
+/// a cap: from the centroid height sum V_i z_i / sum V_i and the volume sum V_i through
+/// reference::cap_centroid_ratio. A moment of every particle, not the top one alone, whose
+/// height is known only to a spacing (tests below).
+pub fn cap_contact_angle<const D: usize>(heights_and_volumes: impl Iterator<Item = (f64, f64)>) -> f64 {
+    let (moment, volume) = heights_and_volumes.fold((0.0, 0.0), |(m, v), (z, dv)| (m + z * dv, v + dv));
+    reference::cap_angle::<D>(moment / volume, volume)
+}
+
+/// Contact angle [degrees] of a sessile droplet on the floor, averaged over the outputs from
+/// 75 % of the run on (the residual capillary oscillation), volumes at rest density.
+pub fn sessile_contact_angle<const D: usize>(scene: &Scene) -> Result<f64, SolverError> {
+    let samples = sample::<D, _>(scene, |s| {
+        let p = &s.state().particles;
+        let rho0 = s.config().eos.rho0;
+        (s.time(), cap_contact_angle::<D>(p.fluid().map(|i| (p.position[i][D - 1], p.mass[i] / rho0))))
+    })?;
+    let settled: Vec<f64> =
+        samples.iter().filter(|s| s.0 >= 0.75 * scene.output.end_time - 1e-9).map(|s| s.1).collect();
+    Ok((settled.iter().sum::<f64>() / settled.len() as f64).to_degrees())
+}
+
+/// Forced surge: amplitudes of the total and the sloshing force at the forcing frequency,
+/// measured after the ramp, with linear potential theory's.
+#[derive(Clone, Debug)]
+pub struct Surge {
+    pub force: f64,
+    pub expected_force: f64,
+    pub sloshing_force: f64,
+    pub expected_sloshing_force: f64,
+}
+
+impl Surge {
+    /// Relative errors of the total and the sloshing amplitude.
+    pub fn errors(&self) -> (f64, f64) {
+        (self.force / self.expected_force - 1.0, self.sloshing_force / self.expected_sloshing_force - 1.0)
+    }
+}
+
+pub fn forced_surge(scene: &Scene) -> Result<Surge, SolverError> {
+    let Motion::Harmonic { amplitude, frequency, ramp_time, .. } = scene.motion else {
+        panic!("forced_surge needs a harmonic scene")
+    };
+    let omega = 2.0 * std::f64::consts::PI * frequency;
+    let observer = Observer::new(scene);
+    let rows = sample::<2, _>(scene, |s| observer.observe(s))?;
+    let t: Vec<f64> = rows.iter().map(|d| d.time).collect();
+    let amplitude_of = |v: Vec<f64>| analysis::amplitude_at(&t, &v, omega, ramp_time).unwrap_or(f64::NAN);
+    let (expected_force, expected_sloshing_force) = reference::surge_force_amplitude(
+        scene.tank.length,
+        scene.fill.height,
+        vertical_gravity(scene),
+        scene.resolve().sigma_over_rho,
+        rows[0].fluid_mass,
+        amplitude,
+        omega,
+    );
+    Ok(Surge {
+        force: amplitude_of(rows.iter().map(|d| d.force.x).collect()),
+        expected_force,
+        sloshing_force: amplitude_of(rows.iter().map(|d| d.sloshing_force.x).collect()),
+        expected_sloshing_force,
+    })
+}
+
+/// Poiseuille flow: at each output, max |v - v_Morris| / u_max over the liquid.
+pub fn poiseuille(scene: &Scene) -> Result<Vec<(f64, f64)>, SolverError> {
+    let (width, nu, force) = (scene.tank.height, scene.fluid.viscosity, scene.fluid.gravity[0]);
+    let u_max = force * width * width / (8.0 * nu);
+    sample::<2, _>(scene, |s| {
+        let p = &s.state().particles;
+        let t = s.time();
+        let worst = p
+            .fluid()
+            .map(|i| (p.velocity[i][0] - reference::poiseuille_velocity(p.position[i][1], t, width, nu, force)).abs())
+            .fold(0.0, f64::max);
+        (t, worst / u_max)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The measurement on lattices (spacing R/20, rows dx/2 above the floor as the solver starts
+    /// them) that fill exact circular caps of 60, 90 and 120 deg, the apex swept through a
+    /// spacing and the columns through half a spacing: within 1.2 deg of the cap's angle.
+    #[test]
+    fn cap_contact_angle_recovers_lattice_caps() {
+        let dx = 1.0 / 20.0;
+        for theta in [60f64, 90.0, 120.0].map(f64::to_radians) {
+            for k in 0..10 {
+                let radius = 1.0 + 0.1 * k as f64 * dx / (1.0 - theta.cos());
+                let centre = -radius * theta.cos();
+                for shift in [0.0, 0.5] {
+                    let n = (3.0 * radius / dx) as i64;
+                    let points = (-n..n)
+                        .flat_map(|i| (0..n).map(move |m| (((i as f64) + 0.5 + shift) * dx, (m as f64 + 0.5) * dx)));
+                    let inside = points
+                        .filter(|&(x, z)| x * x + (z - centre).powi(2) < radius * radius)
+                        .map(|(_, z)| (z, dx * dx));
+                    let error = (cap_contact_angle::<2>(inside) - theta).to_degrees();
+                    assert!(
+                        error.abs() < 1.2,
+                        "theta {} deg, R {radius}, shift {shift}: {error:+.2} deg",
+                        theta.to_degrees()
+                    );
+                }
+            }
+        }
+    }
+}
