@@ -152,6 +152,33 @@
     <!-- 44 --><ScalarVariable name="solver.steps" valueReference="213" description="internal time steps since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <!-- 45 --><ScalarVariable name="energy.internal" valueReference="214" description="internal (compression) energy of the weakly compressible liquid, sum m e(rho)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 46 --><ScalarVariable name="work.pressure" valueReference="215" description="work of the pressure forces on the liquid since the start (liquid and wall neighbours)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 47 --><ScalarVariable name="work.compression" valueReference="216" description="internal energy the continuity equation put into the liquid since the start; with work.pressure it cancels in the liquid, their sum is what the walls and the discretisation exchange" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 48 --><ScalarVariable name="work.artificial_viscosity" valueReference="217" description="work of the artificial viscosity since the start (&lt;= 0: its dissipation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 49 --><ScalarVariable name="work.laminar_viscosity" valueReference="218" description="work of the laminar viscosity since the start (&lt;= 0: its dissipation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 50 --><ScalarVariable name="work.surface_tension" valueReference="219" description="work of the surface-tension force since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 51 --><ScalarVariable name="work.tank_motion" valueReference="220" description="work of the tank's motion on the liquid (the inertial force -m a_tank) since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 52 --><ScalarVariable name="work.density_diffusion" valueReference="221" description="internal energy the delta-SPH density diffusion put into the liquid since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 53 --><ScalarVariable name="energy.budget_residual" valueReference="222" description="change of kinetic + potential + internal energy since the start minus the sum of the works: the time integration's share" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -169,6 +196,15 @@
       <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="31"/>
@@ -185,6 +221,15 @@
       <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -40,7 +40,11 @@ fn every_example_scene_runs_and_writes_its_time_series() {
         let header: Vec<&str> = lines.next().unwrap().split(',').collect();
         assert_eq!(header[..4], ["time", "force_x", "force_y", "force_z"], "{stem}");
         assert!(
-            header.contains(&"probe_1") && header.contains(&"dt_limit") && header.last() == Some(&"steps"),
+            header.contains(&"probe_1")
+                && header.contains(&"dt_limit")
+                && header.contains(&"steps")
+                && header.contains(&"work_artificial_viscosity")
+                && header.last() == Some(&"budget_residual"),
             "{stem}"
         );
         let row: Vec<&str> = lines.next().unwrap().split(',').collect();

@@ -3,6 +3,7 @@
 
 use crate::scene::Scene;
 use crate::solver::Solver;
+use crate::solver::budget::Terms;
 use crate::solver::frame::{to_solver, to_world};
 use crate::sph::kernel::WendlandC2;
 use crate::sph::neighbours::CellGrid;
@@ -25,6 +26,13 @@ pub struct Diagnostics {
     pub kinetic_energy: f64,
     /// Gravitational potential energy, -sum m g . x, tank frame [J].
     pub potential_energy: f64,
+    /// Internal (compression) energy of the weakly compressible liquid, sum m e(rho) [J].
+    pub internal_energy: f64,
+    /// The work each term did on the liquid since t = 0 (solver::budget) [J].
+    pub work: Terms,
+    /// The change of kinetic + potential + internal energy (the potential under the gravity the
+    /// body force applies) minus the sum of the works: the time integration's share [J].
+    pub budget_residual: f64,
     /// Free-surface elevation above the still level at each probe [m].
     pub probes: Vec<f64>,
     pub max_velocity: f64,
@@ -85,6 +93,10 @@ impl Observer {
             fluid_mass: mass * s,
             kinetic_energy: kinetic * s,
             potential_energy: potential * s,
+            internal_energy: fluid.clone().map(|i| p.mass[i] * config.eos.internal_energy(p.density[i])).sum::<f64>()
+                * s,
+            work: state.budget.work.scaled(s),
+            budget_residual: state.budget.residual(solver.energy()) * s,
             probes: self.elevations(solver),
             max_velocity,
             max_density_deviation: max_dev,

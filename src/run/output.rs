@@ -1,6 +1,7 @@
 //! Files a run writes: the time-series CSV and ParaView particle snapshots (.vtp + .pvd).
 
 use crate::run::diagnostics::Diagnostics;
+use crate::solver::budget::Terms;
 use crate::solver::frame::to_world;
 use crate::solver::particles::{Kind, Particles};
 use std::io::Write;
@@ -27,10 +28,13 @@ pub fn csv_header(probes: usize) -> String {
             "dt_viscous",
             "dt_capillary",
             "steps",
+            "internal_energy",
         ]
         .iter()
         .map(|s| s.to_string()),
     );
+    cols.extend(Terms::default().named().iter().map(|(name, _)| format!("work_{name}")));
+    cols.push("budget_residual".into());
     cols.join(",")
 }
 
@@ -48,6 +52,9 @@ pub fn csv_row(d: &Diagnostics) -> String {
     cols.push(d.dt_limit.to_string());
     cols.extend([d.limits.cfl, d.limits.force, d.limits.viscous, d.limits.capillary].iter().map(|c| format!("{c:e}")));
     cols.push(d.steps.to_string());
+    cols.push(format!("{:e}", d.internal_energy));
+    cols.extend(d.work.named().iter().map(|(_, w)| format!("{w:e}")));
+    cols.push(format!("{:e}", d.budget_residual));
     cols.join(",")
 }
 

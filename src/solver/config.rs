@@ -85,7 +85,7 @@ impl<const D: usize> Config<D> {
     }
 
     /// The body forces of the tank frame at time t (none with `physics.body_force` off).
-    pub(super) fn frame(&self, kinematics: &TankKinematics, t: f64) -> TankFrame<D> {
+    pub fn frame(&self, kinematics: &TankKinematics, t: f64) -> TankFrame<D> {
         let gravity = if self.body_force { self.gravity.at(t) } else { Vector3::zeros() };
         let kinematics = if self.body_force { *kinematics } else { TankKinematics::default() };
         TankFrame::new(&gravity, &kinematics)

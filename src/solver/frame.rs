@@ -52,6 +52,18 @@ impl<const D: usize> TankFrame<D> {
         Self { gravity: to_solver(gravity), translation: to_solver(&kinematics.acceleration) }
     }
 
+    /// Gravity in the solver's axes.
+    pub fn gravity(&self) -> SVector<f64, D> {
+        self.gravity
+    }
+
+    /// The fictitious acceleration of the moving frame at a particle, -a_tank; position and
+    /// velocity enter once rotation does.
+    #[inline]
+    pub fn inertial_acceleration(&self, _position: &SVector<f64, D>, _velocity: &SVector<f64, D>) -> SVector<f64, D> {
+        -self.translation
+    }
+
     /// g - a_tank at a particle; position and velocity enter once rotation does.
     #[inline]
     pub fn body_acceleration(&self, _position: &SVector<f64, D>, _velocity: &SVector<f64, D>) -> SVector<f64, D> {

@@ -10,6 +10,7 @@
 //! is the lower entry for a study that reads the particles, and refuses a scene of another
 //! dimension.
 
+pub mod budget;
 pub mod checks;
 pub mod config;
 pub mod frame;
@@ -21,6 +22,7 @@ pub mod worker_pool;
 
 use crate::scene::Scene;
 use crate::sph::timestep::{self, Limit, Limits};
+use budget::{Budget, liquid_energy};
 use checks::{check_drift, check_finite, check_limits};
 use config::Config;
 use frame::TankKinematics;
@@ -78,14 +80,16 @@ impl<const D: usize> Solver<D> {
             },
             last_dt: 0.0,
             last_limit: Limit::Cfl,
+            budget: Budget::default(),
         };
         let mut solver = Self { config, trial: state.clone(), state, scratch, pool };
         solver.check_kinematics(&kinematics)?;
         let Self { config, state, scratch, pool, .. } = &mut solver;
         pool.install(|| {
             scratch.velocities.clone_from(&state.particles.velocity);
-            evaluate(config, state, scratch, &kinematics, 0.0);
+            state.budget.power = evaluate(config, state, scratch, &kinematics, 0.0);
         });
+        state.budget.initial_energy = liquid_energy(config, state);
         state.diffusion_previous.clone_from(&state.diffusion);
         state.limits = pool.install(|| limits(config, state));
         solver.trial = solver.state.clone();
@@ -98,6 +102,11 @@ impl<const D: usize> Solver<D> {
 
     pub fn state(&self) -> &State<D> {
         &self.state
+    }
+
+    /// Kinetic, potential and internal energy of the liquid now (`budget::liquid_energy`).
+    pub fn energy(&self) -> f64 {
+        liquid_energy(&self.config, &self.state)
     }
 
     /// Replaces the state (e.g. one saved earlier from the same scene).
@@ -198,8 +207,9 @@ impl<const D: usize> Solver<D> {
                 .par_iter_mut()
                 .zip(scratch.predicted_velocity.par_iter().zip(trial.acceleration.par_iter()))
                 .for_each(|(u, (u_p, a))| *u = nm.evaluation_velocity(u_p, a, dt));
-            evaluate(config, trial, scratch, kinematics, t_new);
+            let power = evaluate(config, trial, scratch, kinematics, t_new);
             correct(config, trial, scratch, dt);
+            trial.budget.add_step(&power, dt);
             check_finite(trial)
         })
         .map_err(|reason| SolverError::Unstable { time: state.time, reason })?;

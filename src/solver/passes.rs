@@ -13,12 +13,14 @@
 //! | `limits` | the stability limits of the next step | eq. 60 |
 
 use crate::scene::{DensityDiffusion, WallSlip};
+use crate::solver::budget::Terms;
 use crate::solver::config::Config;
 use crate::solver::frame::{TankFrame, TankKinematics, to_world};
 use crate::solver::particles::Particles;
 use crate::solver::state::{Loads, State};
 use crate::sph::boundary::{WallState, WallSums};
 use crate::sph::continuity;
+use crate::sph::eos::Tait;
 use crate::sph::momentum;
 use crate::sph::neighbours::CellGrid;
 use crate::sph::renormalisation::{self, Renormalised};
@@ -35,6 +37,18 @@ struct Rates<const D: usize> {
     diffusion: f64,
     wall_acceleration: SVector<f64, D>,
     wall_moment: Vector3<f64>,
+    /// u_i . a_i of each momentum term [W/kg], for the energy budget.
+    power: Powers,
+}
+
+/// The power per unit mass of each momentum term on one particle.
+#[derive(Clone, Copy, Debug, Default)]
+struct Powers {
+    pressure: f64,
+    artificial_viscosity: f64,
+    laminar_viscosity: f64,
+    surface_tension: f64,
+    tank_motion: f64,
 }
 
 impl<const D: usize> Default for Rates<D> {
@@ -44,6 +58,7 @@ impl<const D: usize> Default for Rates<D> {
             diffusion: 0.0,
             wall_acceleration: SVector::zeros(),
             wall_moment: Vector3::zeros(),
+            power: Powers::default(),
         }
     }
 }
@@ -99,6 +114,8 @@ pub(super) struct Scratch<const D: usize> {
     /// continuity pass reads any neighbour's without asking which kind it is.
     pub(super) predicted_velocity: Vec<SVector<f64, D>>,
     pub(super) continuity_rate: Vec<f64>,
+    /// m dE_internal of each liquid particle over the drift, [by continuity, by diffusion].
+    pub(super) drift_energy: Vec<[f64; 2]>,
     pub(super) renormalised: Vec<Renormalised<D>>,
     pub(super) walls: Vec<WallState<D>>,
     neighbours: Vec<Neighbour<D>>,
@@ -118,6 +135,7 @@ impl<const D: usize> Scratch<D> {
             velocities: particles.velocity.clone(),
             predicted_velocity: vec![SVector::zeros(); n],
             continuity_rate: vec![0.0; nf],
+            drift_energy: vec![[0.0; 2]; nf],
             renormalised: vec![Renormalised::default(); nf],
             walls: Vec::with_capacity(n - nf),
             neighbours: vec![Neighbour::default(); n],
@@ -137,6 +155,7 @@ impl<const D: usize> Scratch<D> {
             + bytes(&self.velocities)
             + bytes(&self.predicted_velocity)
             + bytes(&self.continuity_rate)
+            + bytes(&self.drift_energy)
             + bytes(&self.renormalised)
             + bytes(&self.walls)
             + bytes(&self.neighbours)
@@ -195,8 +214,15 @@ pub(super) fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, sc
         *rate = sum;
     });
 
+    let eos = config.eos;
     let rates =
         scratch.continuity_rate.par_iter().zip(state.diffusion.par_iter().zip(state.diffusion_previous.par_iter()));
+    let energy_rates = rates.clone().zip(p.density[..nf].par_iter().zip(p.mass[..nf].par_iter()));
+    energy_rates
+        .map(|((c, (d, d_prev)), (rho, m))| drift_energy(&eos, *rho, *m, dt * c, dt * (1.5 * d - 0.5 * d_prev)))
+        .collect_into_vec(&mut scratch.drift_energy);
+    let (compression, diffusion) = scratch.drift_energy.iter().fold((0.0, 0.0), |(c, d), e| (c + e[0], d + e[1]));
+    state.budget.add_drift(compression, diffusion);
     p.density[..nf]
         .par_iter_mut()
         .zip(rates)
@@ -208,6 +234,14 @@ pub(super) fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, sc
         .for_each(|(x, (u, a))| *x = nm.predict_position(x, u, a, dt));
     wrap_periodic(config, &mut p.position[..nf]);
     std::mem::swap(&mut state.diffusion, &mut state.diffusion_previous);
+}
+
+/// The internal energy m e(rho) that a density change by continuity and by diffusion puts in,
+/// each at the slope de/drho = P / rho^2 of the step's mid-density (second order in the change).
+fn drift_energy(eos: &Tait, rho: f64, m: f64, by_continuity: f64, by_diffusion: f64) -> [f64; 2] {
+    let rho_mid = rho + 0.5 * (by_continuity + by_diffusion);
+    let slope = m * eos.pressure(rho_mid) / (rho_mid * rho_mid);
+    [slope * by_continuity, slope * by_diffusion]
 }
 
 fn wrap_periodic<const D: usize>(config: &Config<D>, positions: &mut [SVector<f64, D>]) {
@@ -253,7 +287,7 @@ pub(super) fn evaluate<const D: usize>(
     scratch: &mut Scratch<D>,
     kinematics: &TankKinematics,
     t: f64,
-) {
+) -> Terms {
     let frame = config.frame(kinematics, t);
     let p = &mut state.particles;
     let nf = p.n_fluid;
@@ -276,14 +310,22 @@ pub(super) fn evaluate<const D: usize>(
     scratch.rates = rates;
 
     let mut loads = Loads::default();
+    let mut power = Terms::default();
     for (i, r) in scratch.rates.iter().enumerate() {
         state.acceleration[i] = r.acceleration;
         state.diffusion[i] = r.diffusion;
-        loads.force -= to_world(&(r.wall_acceleration * state.particles.mass[i]));
+        let m = state.particles.mass[i];
+        loads.force -= to_world(&(r.wall_acceleration * m));
         loads.moment += r.wall_moment;
+        power.pressure += m * r.power.pressure;
+        power.artificial_viscosity += m * r.power.artificial_viscosity;
+        power.laminar_viscosity += m * r.power.laminar_viscosity;
+        power.surface_tension += m * r.power.surface_tension;
+        power.tank_motion += m * r.power.tank_motion;
     }
     state.loads = loads;
     state.kinematics = *kinematics;
+    power
 }
 
 /// Wall pressure, density and no-slip velocity from the liquid around each wall particle.
@@ -406,23 +448,32 @@ fn fluid_rates<const D: usize>(
         // 1/(r^2 + eta^2).
         let rho_ij = 0.5 * (rho_i + n.density);
         let inv_r2_rho = 1.0 / ((r * r + eta2) * rho_ij);
-        let mut grad_coefficient = 0.0;
+        let u_dot_x = u_i.dot(&x_ij);
+        let (mut grad_coefficient, mut pressure_part, mut viscous_part) = (0.0, 0.0, 0.0);
         if pressure {
-            grad_coefficient += momentum::pressure_coefficient(n.mass, me.p_over_rho2, n.p_over_rho2);
+            pressure_part = momentum::pressure_coefficient(n.mass, me.p_over_rho2, n.p_over_rho2);
+            grad_coefficient += pressure_part;
         }
         if artificial {
             // Walls are at rest in the tank frame. Choosing the scalar u . x rather than the
             // vector u: without AVX a vector select costs 7 instructions.
-            let approach = if is_wall { u_i.dot(&x_ij) } else { u_ij.dot(&x_ij) };
-            grad_coefficient -= n.mass * viscosity::artificial_viscosity(alpha, c0, h, approach, inv_r2_rho);
+            let approach = if is_wall { u_dot_x } else { u_ij.dot(&x_ij) };
+            viscous_part = n.mass * viscosity::artificial_viscosity(alpha, c0, h, approach, inv_r2_rho);
+            grad_coefficient -= viscous_part;
         }
         let mut acc = x_ij * (f * grad_coefficient);
+        rates.power.pressure += f * pressure_part * u_dot_x;
+        rates.power.artificial_viscosity -= f * viscous_part * u_dot_x;
         if laminar && (laminar_walls || !is_wall) {
-            acc += u_ij
+            let term = u_ij
                 * viscosity::laminar_viscosity_coefficient(nu, n.volume, n.mass * inv_rho_i, f, r, inv_r2_rho * rho_ij);
+            acc += term;
+            rates.power.laminar_viscosity += u_i.dot(&term);
         }
         if let Some(pairwise) = &pairwise {
-            acc += pairwise.pair_acceleration(is_wall, &x_ij, r, m_i);
+            let term = pairwise.pair_acceleration(is_wall, &x_ij, r, m_i);
+            acc += term;
+            rates.power.surface_tension += u_i.dot(&term);
         }
         if is_wall {
             rates.wall_acceleration += acc;
@@ -435,8 +486,10 @@ fn fluid_rates<const D: usize>(
         rates.acceleration += acc;
     });
     rates.acceleration += frame.body_acceleration(&x_i, &u_i);
+    rates.power.tank_motion = u_i.dot(&frame.inertial_acceleration(&x_i, &u_i));
     if config.csf.is_some() {
         rates.acceleration += scratch.csf.acceleration[i];
+        rates.power.surface_tension += u_i.dot(&scratch.csf.acceleration[i]);
     }
     rates.diffusion = continuity::diffusion_rate(config.delta, h, c0, rates.diffusion);
     rates

@@ -1,6 +1,7 @@
 //! The solver's state: plain arrays per quantity (`Particles`), the accelerations and the
 //! diffusion rates the next step starts from, and the loads on the tank.
 
+use crate::solver::budget::Budget;
 use crate::solver::frame::TankKinematics;
 use crate::solver::particles::Particles;
 use crate::sph::timestep::{Limit, Limits};
@@ -34,4 +35,6 @@ pub struct State<const D: usize> {
     /// Size and limiting rule of the last step taken.
     pub last_dt: f64,
     pub last_limit: Limit,
+    /// The works of each term since t = 0 (eq. 75).
+    pub budget: Budget,
 }

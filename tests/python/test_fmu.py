@@ -39,6 +39,12 @@ COLUMNS = {
     "probe_left.elevation": "probe_0",
     "probe_right.elevation": "probe_1",
     "solver.dt": "dt",
+    "energy.internal": "internal_energy",
+    "work.pressure": "work_pressure",
+    "work.artificial_viscosity": "work_artificial_viscosity",
+    "work.laminar_viscosity": "work_laminar_viscosity",
+    "work.surface_tension": "work_surface_tension",
+    "work.density_diffusion": "work_density_diffusion",
 }
 OUTPUTS = list(COLUMNS)
 
@@ -160,7 +166,7 @@ def slosh_run(table, interpolation, folder):
 
 
 def assert_same_history(fmu, cli, rtol):
-    assert len(cli) == len(fmu)
+    assert all(len(fmu[name]) == len(cli) for name in COLUMNS)
     for name, column in COLUMNS.items():
         expected = np.array([float(row[column]) for row in cli])
         np.testing.assert_allclose(fmu[name], expected, rtol=rtol, atol=0.0, err_msg=name)

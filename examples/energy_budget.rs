@@ -1,0 +1,114 @@
+//! Where the sloshing energy goes: the first mode's free decay in the tanks of issue 13, each
+//! term's work over the run as a share of the mode's initial energy and as the damping ratio it
+//! amounts to, beside the damping ratio fitted to the swing. Prints the markdown table of
+//! docs/validation.md (energy budget):
+//!
+//!     cargo run --release --example energy_budget [-- --along 40]
+//!
+//! The damping ratio of a term is zeta = -W / (2 omega_1 int E_s dt), since a mode that decays as
+//! exp(-zeta omega t) loses 2 zeta omega E_s per unit time, with the mode's energy
+//! E_s(t) = E_s(0) exp(-2 zeta_fit omega_1 t) from the fitted decay and
+//! E_s(0) = (rho g + sigma k^2) A^2 L W / 4 of the initial tilt A cos(k x), k = pi / L (linear
+//! theory; sigma (1/2) eta_x^2 per length is the surface energy). The surface-tension column is
+//! the surface force's work: the surface energy it released, plus what it made up.
+
+use clap::Parser;
+use slosh::cosim::analysis;
+use slosh::run::diagnostics::Observer;
+use slosh::scene::{Motion, Scene, Switch, WallSlip};
+use slosh::studies::reference;
+use slosh::studies::scenes::example_scene;
+use slosh::studies::validation::sample;
+
+#[derive(Parser)]
+struct Options {
+    /// Particles along the tank length.
+    #[arg(long, default_value_t = 40.0)]
+    along: f64,
+    /// First-mode periods to run.
+    #[arg(long, default_value_t = 10.0)]
+    periods: f64,
+}
+
+struct Case {
+    name: &'static str,
+    scene: Scene,
+}
+
+fn cases(along: f64, periods: f64) -> Vec<Case> {
+    let free_decay = |mut s: Scene| {
+        s.numerics.dx = s.tank.length / along;
+        s.motion = Motion::FreeDecay { amplitude: 0.02 * s.tank.length };
+        let omega = first_mode(&s);
+        s.output.end_time = periods * 2.0 * std::f64::consts::PI / omega;
+        s.output.interval = s.output.end_time / (40.0 * periods);
+        s
+    };
+    let mut metre = example_scene("free_decay");
+    metre.physics.wall_slip = WallSlip::FreeSlip;
+    let millimetre = example_scene("capillary_sloshing");
+    let mut no_artificial = millimetre.clone();
+    no_artificial.numerics.alpha = 0.0;
+    let mut no_slip = millimetre.clone();
+    no_slip.physics.wall_slip = WallSlip::NoSlip;
+    no_slip.physics.laminar_viscosity = Switch::On;
+    vec![
+        Case { name: "metre tank, free-slip", scene: free_decay(metre) },
+        Case { name: "millimetre tank (CSF 90 deg), free-slip", scene: free_decay(millimetre) },
+        Case { name: "same, alpha = 0", scene: free_decay(no_artificial) },
+        Case { name: "same, no-slip, laminar on", scene: free_decay(no_slip) },
+    ]
+}
+
+fn first_mode(scene: &Scene) -> f64 {
+    let sigma_over_rho = scene.resolve().sigma_over_rho;
+    reference::sloshing_frequency(1, scene.tank.length, scene.fill.height, scene.gravity().norm(), sigma_over_rho)
+}
+
+fn main() {
+    let options = Options::parse();
+    println!(
+        "| case | dx | zeta fitted | zeta of the dissipation | artificial viscosity | laminar viscosity | density diffusion | pressure + compression | surface tension | residual | steps |"
+    );
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    for case in cases(options.along, options.periods) {
+        let scene = &case.scene;
+        let observer = Observer::new(scene);
+        let rows = sample::<2, _>(scene, |s| {
+            let p = &s.state().particles;
+            let m: f64 = p.fluid().map(|i| p.mass[i]).sum();
+            let x = p.fluid().map(|i| p.mass[i] * p.position[i][0]).sum::<f64>() / m;
+            (observer.observe(s), x)
+        })
+        .unwrap();
+        let Motion::FreeDecay { amplitude } = scene.motion else { unreachable!() };
+        let k = std::f64::consts::PI / scene.tank.length;
+        let stiffness = scene.fluid.density * 9.81 + scene.resolve().sigma_over_rho * scene.fluid.density * k * k;
+        let initial = stiffness * amplitude * amplitude * scene.tank.length * scene.tank.width / 4.0;
+        let (t, x): (Vec<f64>, Vec<f64>) = rows.iter().map(|(d, x)| (d.time, *x)).unzip();
+        let fitted = analysis::damped_frequency(&t, &x).map_or(f64::NAN, |(_, z)| z);
+        let omega = first_mode(scene);
+        let end = scene.output.end_time;
+        let integral = initial * (1.0 - (-2.0 * fitted * omega * end).exp()) / (2.0 * fitted * omega);
+        let zeta = |work: f64| -work / (2.0 * omega * integral);
+        let energy =
+            |d: &slosh::run::diagnostics::Diagnostics| d.kinetic_energy + d.potential_energy + d.internal_energy;
+        let last = &rows.last().unwrap().0;
+        let w = &last.work;
+        let percent = |z: f64| format!("{:.3} %", 100.0 * z);
+        println!(
+            "| {} | L/{} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            case.name,
+            options.along,
+            percent(fitted),
+            percent(zeta(energy(last) - energy(&rows[0].0) - w.surface_tension)),
+            percent(zeta(w.artificial_viscosity)),
+            percent(zeta(w.laminar_viscosity)),
+            percent(zeta(w.density_diffusion)),
+            percent(zeta(w.pressure + w.compression)),
+            percent(zeta(w.surface_tension)),
+            percent(zeta(last.budget_residual)),
+            last.steps
+        );
+    }
+}

@@ -1,0 +1,80 @@
+//! The energy budget (issue 13, docs/formulation.md eq. 75): the change of the liquid's kinetic,
+//! potential and internal energy is the sum of the works of its terms, up to the time
+//! integration's error, which falls at second order in the time step; the dissipative terms
+//! only take energy out.
+
+use slosh::run::diagnostics::Diagnostics;
+use slosh::run::standalone::{RunOptions, run};
+use slosh::scene::{Motion, Scene, Switch, WallSlip};
+
+/// The default millimetre tank in free decay from a first-mode tilt, every term on: CSF with
+/// its contact angle, no-slip walls with the laminar viscosity, artificial viscosity and
+/// density diffusion. Coarse (L/20), one period of the first mode.
+fn capillary_tank(cfl: f64) -> Scene {
+    let mut s = Scene::default();
+    s.numerics.dx = s.tank.length / 20.0;
+    s.numerics.cfl = cfl;
+    s.physics.wall_slip = WallSlip::NoSlip;
+    s.physics.laminar_viscosity = Switch::On;
+    s.motion = Motion::FreeDecay { amplitude: 0.02 * s.tank.length };
+    (s.output.end_time, s.output.interval) = (0.1, 2e-3);
+    s
+}
+
+fn rows(scene: &Scene) -> Vec<Diagnostics> {
+    run(scene, RunOptions { out_dir: None, on_output: Box::new(|_| {}) }).unwrap()
+}
+
+/// The gravity part of the energy the first mode holds at t = 0, the potential energy above the
+/// level surface, rho g A^2 L W / 4 for eta = A cos(pi x / L) (linear theory).
+fn sloshing_energy(scene: &Scene) -> f64 {
+    let Motion::FreeDecay { amplitude } = scene.motion else { unreachable!() };
+    scene.fluid.density * 9.81 * amplitude * amplitude * scene.tank.length * scene.tank.width / 4.0
+}
+
+fn largest_residual(rows: &[Diagnostics]) -> f64 {
+    rows.iter().map(|d| d.budget_residual.abs()).fold(0.0, f64::max)
+}
+
+#[test]
+fn the_budget_closes_and_its_residual_falls_at_second_order() {
+    let coarse = capillary_tank(0.25);
+    let (rows_coarse, rows_fine) = (rows(&coarse), rows(&capillary_tank(0.125)));
+    let scale = sloshing_energy(&coarse);
+    let (r_coarse, r_fine) = (largest_residual(&rows_coarse), largest_residual(&rows_fine));
+    let last = rows_coarse.last().unwrap();
+    let dissipated = -(last.work.artificial_viscosity + last.work.laminar_viscosity);
+    println!(
+        "sloshing energy {scale:e} J, dissipated {dissipated:e} J, residual {r_coarse:e} J (cfl 0.25), {r_fine:e} J (cfl 0.125)"
+    );
+    println!("works at the end: {:?}", last.work);
+    // Measured 5e-4 of the mode's energy over the period at cfl 0.25: a quarter of 2e-3.
+    assert!(r_coarse < 2e-3 * scale, "residual {r_coarse:e} J against a sloshing energy of {scale:e} J");
+    // Second order: a quarter (measured 0.24); first order would halve it.
+    assert!(r_fine < 0.35 * r_coarse, "halving dt: residual {r_coarse:e} -> {r_fine:e} J");
+}
+
+/// Viscous terms only dissipate: their works never rise.
+#[test]
+fn viscosity_only_takes_energy_out() {
+    let rows = rows(&capillary_tank(0.25));
+    for pair in rows.windows(2) {
+        let (a, b) = (&pair[0].work, &pair[1].work);
+        assert!(b.artificial_viscosity <= a.artificial_viscosity, "{} s: {a:?} -> {b:?}", pair[1].time);
+        assert!(b.laminar_viscosity <= a.laminar_viscosity, "{} s: {a:?} -> {b:?}", pair[1].time);
+    }
+    assert!(rows.last().unwrap().work.laminar_viscosity < 0.0);
+}
+
+/// Every work is summed in particle order: bit-identical for any thread count.
+#[test]
+fn the_budget_is_the_same_for_any_thread_count() {
+    let run_with = |threads: usize| {
+        let mut scene = capillary_tank(0.25);
+        scene.numerics.threads = threads;
+        scene.output.end_time = 0.02;
+        let last = rows(&scene).pop().unwrap();
+        (last.work, last.budget_residual, last.internal_energy)
+    };
+    assert_eq!(run_with(1), run_with(2));
+}
