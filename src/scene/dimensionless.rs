@@ -88,6 +88,10 @@ pub struct Groups {
     pub viscous_damping_ratio: f64,
     /// The kinematic viscosity the artificial viscosity amounts to, alpha h c0 / (2 (D + 2)).
     pub artificial_viscosity_equivalent: f64,
+    /// First-mode damping ratio of the liquid's viscosity in the bulk, 2 nu k^2 / omega_1 (Lamb,
+    /// Hydrodynamics, sec. 348), and of the artificial viscosity taken as such a viscosity.
+    pub bulk_damping_ratio: f64,
+    pub artificial_damping_ratio: f64,
 }
 
 impl Groups {
@@ -109,6 +113,12 @@ impl Groups {
             particles_across_stokes_layer: stokes_layer / s.dx,
             viscous_damping_ratio: stokes_layer_damping(s, omega),
             // Monaghan (2005), Rep. Prog. Phys. 68, eq. 4.18: nu = alpha h c / (2 (d + 2)).
+            bulk_damping_ratio: bulk_damping(s.viscosity, s.length, omega),
+            artificial_damping_ratio: bulk_damping(
+                s.artificial_viscosity * s.smoothing_length * s.sound_speed / (2.0 * (dimension + 2.0)),
+                s.length,
+                omega,
+            ),
             artificial_viscosity_equivalent: s.artificial_viscosity * s.smoothing_length * s.sound_speed
                 / (2.0 * (dimension + 2.0)),
         }
@@ -149,9 +159,21 @@ impl Groups {
                 self.artificial_viscosity_equivalent,
                 self.artificial_viscosity_equivalent / viscosity
             ),
+            format!(
+                "first-mode damping ratio expected from the bulk viscosity {:.3} %, from the artificial viscosity taken as a viscosity {:.3} % (a lower bound: the run's work.* outputs say what each term dissipates, docs/validation.md 6b)",
+                100.0 * self.bulk_damping_ratio,
+                100.0 * self.artificial_damping_ratio
+            ),
             format!("density error of the weakly compressible liquid about Mach^2 = {:.2e}", self.mach * self.mach),
         ]
     }
+}
+
+/// 2 nu k^2 / omega of the first mode, k = pi / L: the viscous decay rate of a free-surface wave
+/// away from walls over its frequency.
+fn bulk_damping(viscosity: f64, length: f64, omega: f64) -> f64 {
+    let k = PI / length;
+    2.0 * viscosity * k * k / omega
 }
 
 /// Linear first mode, no-slip walls, clean free surface: the Stokes layers dissipate
@@ -203,6 +225,21 @@ mod tests {
         assert!((1.0 - g.frequency_change_without_surface_tension - (7.16f64 / 11.29).sqrt()).abs() < 2e-3);
         assert!(g.surface_tension_matters() && g.viscosity_matters());
         assert!(g.viscous_damping_ratio > 0.005 && g.viscous_damping_ratio < 0.02, "{}", g.viscous_damping_ratio);
+    }
+
+    /// The bulk damping of issue 13's tanks: 0.25 % in the millimetre tank, 0.004 % in the
+    /// 0.2 m tank half full; alpha = 0.01 taken as a viscosity gives 1.66 and 124 times more.
+    #[test]
+    fn bulk_damping_matches_issue_13s_estimates() {
+        let millimetre = Groups::new(&water_tank(11.3e-3));
+        assert!((millimetre.bulk_damping_ratio / 0.0025 - 1.0).abs() < 0.02, "{}", millimetre.bulk_damping_ratio);
+        let mut metre = water_tank(0.2);
+        metre.surface_tension = 0.0;
+        let g = Groups::new(&metre);
+        assert!((g.bulk_damping_ratio / 4e-5 - 1.0).abs() < 0.05, "{}", g.bulk_damping_ratio);
+        assert!(
+            (g.artificial_damping_ratio / g.bulk_damping_ratio - g.artificial_viscosity_equivalent / 1e-6).abs() < 1e-9
+        );
     }
 
     /// A metre-scale tank needs neither (the issue's example: Bond above 1e3).
