@@ -52,7 +52,7 @@ fn sessile(model: SurfaceTensionModel, theta: f64) -> f64 {
     scene.surface_tension.model = model;
     scene.surface_tension.contact_angle = theta;
     if model == SurfaceTensionModel::Pairwise {
-        // its cohesion needs a faster sound speed than the CSF's c0 (Scene::sound_speed)
+        // its cohesion needs a faster sound speed than the CSF's c0 (Scene::resolve)
         scene.fluid.sound_speed = None;
     }
     let angle = validation::sessile_contact_angle::<2>(&scene).unwrap();

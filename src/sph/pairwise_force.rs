@@ -14,7 +14,7 @@
 //!
 //! Bulk pressure. The force adds its virial (n / 2D) sum_j r_ij F(r_ij) to the pressure of the
 //! liquid (Tartakovsky & Panchenko 2016), cohesive, -6.4 sigma / R on the lattice at R = 4 dx; the weakly
-//! compressible liquid carries it by compressing, |P| / (rho c0^2) (`Scene::sound_speed` sizes c0 on it).
+//! compressible liquid carries it by compressing, |P| / (rho c0^2) (`Scene::resolve` sizes c0 on it).
 //!
 //! Walls. The Adami walls (boundary.rs) extrapolate the liquid's pressure, which holds that
 //! compression: a wall pushed as hard as the liquid does while it pulls only with s_fw, and
