@@ -16,8 +16,8 @@ use clap::Parser;
 use slosh::cosim::analysis;
 use slosh::run::diagnostics::Observer;
 use slosh::scene::{Motion, Scene, Switch, WallSlip};
-use slosh::studies::reference;
 use slosh::studies::scenes::example_scene;
+use slosh::studies::stability;
 use slosh::studies::validation::sample;
 
 #[derive(Parser)]
@@ -60,9 +60,9 @@ fn cases(along: f64, periods: f64) -> Vec<Case> {
     ]
 }
 
+/// omega_1 [rad/s] of the scene's tank with its running surface tension.
 fn first_mode(scene: &Scene) -> f64 {
-    let sigma_over_rho = scene.resolve().sigma_over_rho;
-    reference::sloshing_frequency(1, scene.tank.length, scene.fill.height, scene.gravity().norm(), sigma_over_rho)
+    2.0 * std::f64::consts::PI * stability::first_mode(scene)
 }
 
 fn main() {
@@ -83,7 +83,7 @@ fn main() {
         .unwrap();
         let Motion::FreeDecay { amplitude } = scene.motion else { unreachable!() };
         let k = std::f64::consts::PI / scene.tank.length;
-        let stiffness = scene.fluid.density * 9.81 + scene.resolve().sigma_over_rho * scene.fluid.density * k * k;
+        let stiffness = scene.fluid.density * (scene.gravity().norm() + scene.resolve().sigma_over_rho * k * k);
         let initial = stiffness * amplitude * amplitude * scene.tank.length * scene.tank.width / 4.0;
         let (t, x): (Vec<f64>, Vec<f64>) = rows.iter().map(|(d, x)| (d.time, *x)).unzip();
         let fitted = analysis::damped_frequency(&t, &x).map_or(f64::NAN, |(_, z)| z);

@@ -19,7 +19,7 @@ pub fn dam_break_2d() -> Scene {
     (s.tank.length, s.tank.width, s.tank.height) = (0.28575, 1.0, 0.17145);
     (s.fill.height, s.fill.column_length) = (0.1143, Some(0.05715));
     s.fluid.expected_velocity = 2.118;
-    (s.numerics.dx, s.numerics.alpha) = (2.8575e-3, 0.02);
+    s.numerics.alpha = 0.02;
     (s.output.end_time, s.output.interval) = (0.1673, 2.0e-3);
     s.numerics.dx = s.fill.column_length.expect("a column") / 100.0;
     s

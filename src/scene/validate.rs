@@ -3,6 +3,7 @@
 //! motion).
 
 use super::bounds;
+use super::resolve::Resolved;
 use super::{Motion, Scene, SceneError};
 use nalgebra::Vector3;
 
@@ -42,7 +43,8 @@ impl Scene {
             return Err(invalid("fluid.gravity", format!("{:?}", f.gravity), "must be finite"));
         }
         self.check("fluid.gravity_ramp_time", f.gravity_ramp_time)?;
-        let sound_speed = self.resolve().sound_speed;
+        let resolved = self.resolve();
+        let sound_speed = resolved.sound_speed;
         if !(sound_speed > 0.0) {
             return Err(invalid(
                 "fluid.sound_speed",
@@ -51,9 +53,9 @@ impl Scene {
             ));
         }
         self.validate_numerics()?;
-        self.validate_resolution()?;
+        self.validate_resolution(&resolved)?;
         self.validate_droplet()?;
-        self.validate_surface_tension()?;
+        self.validate_surface_tension(&resolved)?;
         self.validate_motion()?;
         let o = &self.output;
         self.check("output.end_time", o.end_time)?;
@@ -94,7 +96,7 @@ impl Scene {
 
     /// Enough particles across the fill and the tank, a periodic channel longer than three
     /// supports, and memory for the particles.
-    fn validate_resolution(&self) -> Result<(), SceneError> {
+    fn validate_resolution(&self, resolved: &Resolved) -> Result<(), SceneError> {
         let dx = self.numerics.dx;
         let layers = self.fill.height / dx;
         if self.fill.height > 0.0 && layers < 3.5 {
@@ -115,7 +117,7 @@ impl Scene {
         if self.dimension == 3 && self.tank.width / dx < 3.5 {
             return Err(invalid("tank.width", self.tank.width, format!("spans fewer than 4 particles of dx = {dx}")));
         }
-        let h = self.resolve().smoothing_length;
+        let h = resolved.smoothing_length;
         if self.tank.periodic_x && self.tank.length < 6.0 * h {
             return Err(invalid(
                 "tank.length",
@@ -123,7 +125,7 @@ impl Scene {
                 format!("must be at least 3 kernel supports (6 h = {}) when tank.periodic_x is set", 6.0 * h),
             ));
         }
-        let particles = self.estimated_particles();
+        let particles = self.estimated_particles(resolved);
         let memory = available_memory_bytes() as f64;
         if particles * BYTES_PER_PARTICLE_BOUND as f64 > memory {
             return Err(invalid(
@@ -139,9 +141,9 @@ impl Scene {
     }
 
     /// Particle count the scene will create, fluid and wall together.
-    fn estimated_particles(&self) -> f64 {
+    fn estimated_particles(&self, resolved: &Resolved) -> f64 {
         let dx = self.numerics.dx;
-        let layers = if self.tank.walls { self.resolve().wall_layers(dx) as f64 } else { 0.0 };
+        let layers = if self.tank.walls { resolved.wall_layers(dx) as f64 } else { 0.0 };
         let wall = if self.tank.periodic_x { 0.0 } else { 2.0 * layers };
         let along = |extent: f64, walls: f64| (extent / dx).round() + walls;
         let (nx, nz) = (along(self.tank.length, wall), along(self.tank.height, 2.0 * layers));
@@ -178,7 +180,7 @@ impl Scene {
         Ok(())
     }
 
-    fn validate_surface_tension(&self) -> Result<(), SceneError> {
+    fn validate_surface_tension(&self, resolved: &Resolved) -> Result<(), SceneError> {
         let st = &self.surface_tension;
         self.check("surface_tension.sigma", st.sigma)?;
         self.check("surface_tension.contact_angle", st.contact_angle)?;
@@ -194,7 +196,6 @@ impl Scene {
         // sqrt(2 pi sigma / (rho0 h)), the speed whose CFL step the capillary limit (Brackbill et
         // al. 1992) is: where it outruns the Mach rule's c0, the tank at rest makes up energy
         // (docs/stability.md, surface tension), so such a scene must give its sound speed.
-        let resolved = self.resolve();
         let capillary_speed = (2.0 * std::f64::consts::PI * resolved.sigma_over_rho / resolved.smoothing_length).sqrt();
         if self.fluid.sound_speed.is_none() && capillary_speed > resolved.sound_speed {
             return Err(invalid(

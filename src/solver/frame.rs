@@ -64,10 +64,10 @@ impl<const D: usize> TankFrame<D> {
         -self.translation
     }
 
-    /// g - a_tank at a particle; position and velocity enter once rotation does.
+    /// g plus the inertial acceleration at a particle.
     #[inline]
-    pub fn body_acceleration(&self, _position: &SVector<f64, D>, _velocity: &SVector<f64, D>) -> SVector<f64, D> {
-        self.gravity - self.translation
+    pub fn body_acceleration(&self, position: &SVector<f64, D>, velocity: &SVector<f64, D>) -> SVector<f64, D> {
+        self.gravity + self.inertial_acceleration(position, velocity)
     }
 }
 
