@@ -94,7 +94,7 @@ fn run_command(path: &Path, out: PathBuf, threads: Option<usize>, end_time: Opti
         scene.resolve().sound_speed,
         if scene.fluid.sound_speed.is_none() { " (Mach rule)" } else { "" }
     );
-    for line in scene.resolve().groups.report(scene.fluid.viscosity) {
+    for line in scene.report() {
         eprintln!("slosh: {line}");
     }
     let end = scene.output.end_time;

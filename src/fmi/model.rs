@@ -32,7 +32,7 @@ impl SloshingTank {
         let simulation = Simulation::new(scene, kinematics).map_err(|e| e.to_string())?;
         let (fluid, walls) = simulation.particle_count();
         let mut log = vec![format!("{fluid} fluid and {walls} wall particles, c0 = {} m/s", simulation.sound_speed())];
-        log.extend(scene.resolve().groups.report(scene.fluid.viscosity));
+        log.extend(scene.report());
         self.values.outputs = Some(simulation.diagnostics());
         self.simulation = Some(simulation);
         Ok(log)

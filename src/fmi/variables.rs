@@ -187,6 +187,20 @@ macro_rules! real {
 macro_rules! boolean {
     ($($place:tt)+) => { Access::Boolean { get: |v| v.$($place)+, set: Some(|v, x| v.$($place)+ = x) } };
 }
+/// A `Switch` as an enumeration: 0 off, 1 on, 2 auto. The table's min/max has been checked
+/// before a setter runs, so x is 0 to 2.
+macro_rules! switch {
+    ($($place:tt)+) => {
+        Access::Integer {
+            get: |v| match v.$($place)+ {
+                Switch::Off => 0,
+                Switch::On => 1,
+                Switch::Auto => 2,
+            },
+            set: Some(|v, x| v.$($place)+ = [Switch::Off, Switch::On, Switch::Auto][x as usize]),
+        }
+    };
+}
 /// A read-only Real output of the diagnostics.
 macro_rules! real_output {
     ($($field:tt)+) => { Access::Real { get: |v| v.output(|d| d.$($field)+), set: None } };
@@ -276,15 +290,7 @@ pub static VARIABLES: &[Variable] = &[
         17,
         3,
         "laminar viscosity term: 0 off, 1 on, 2 auto (on where the Stokes layers damp the first mode by 0.1 % or more)",
-        Access::Integer {
-            get: |v| match v.scene.physics.laminar_viscosity {
-                Switch::Off => 0,
-                Switch::On => 1,
-                Switch::Auto => 2,
-            },
-            // The table's min/max has been checked before a setter runs, so x is 0 to 2.
-            set: Some(|v, x| v.scene.physics.laminar_viscosity = [Switch::Off, Switch::On, Switch::Auto][x as usize]),
-        },
+        switch!(scene.physics.laminar_viscosity),
     ),
     parameter(
         "physics.body_force",
@@ -384,6 +390,13 @@ pub static VARIABLES: &[Variable] = &[
             get: |v| v.scene.surface_tension.wall_strength.unwrap_or(0.0),
             set: Some(|v, x| v.scene.surface_tension.wall_strength = (x != 0.0).then_some(x)),
         },
+    ),
+    enumeration(
+        "physics.side_walls",
+        28,
+        3,
+        "friction of the front and back walls, tank.width apart, on a 2D slice (formulation eq. 76): 0 off, 1 on (2D only), 2 auto (on in 2D with no-slip walls and the laminar term where they damp the first mode by 0.1 % or more)",
+        switch!(scene.physics.side_walls),
     ),
     input("tank.acceleration.x", 100, "m/s2", "tank acceleration along x (tank axes)", real!(acceleration[0])),
     input(
@@ -526,6 +539,13 @@ pub static VARIABLES: &[Variable] = &[
         Some("J"),
         "internal energy the delta-SPH density diffusion put into the liquid since the start",
         real_output!(work.density_diffusion),
+    ),
+    output(
+        "work.side_walls",
+        223,
+        Some("J"),
+        "work of the 2D slice's front and back walls (physics.side_walls) on the liquid since the start (<= 0 over a period: their dissipation)",
+        real_output!(work.side_walls),
     ),
     output(
         "energy.budget_residual",

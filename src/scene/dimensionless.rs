@@ -159,11 +159,6 @@ impl Groups {
                 self.artificial_viscosity_equivalent,
                 self.artificial_viscosity_equivalent / viscosity
             ),
-            format!(
-                "first-mode damping ratio expected from the bulk viscosity {:.3} %, from the artificial viscosity taken as a viscosity {:.3} % (a lower bound: the run's work.* outputs say what each term dissipates, docs/validation.md 6b)",
-                100.0 * self.bulk_damping_ratio,
-                100.0 * self.artificial_damping_ratio
-            ),
             format!("density error of the weakly compressible liquid about Mach^2 = {:.2e}", self.mach * self.mach),
         ]
     }

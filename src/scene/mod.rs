@@ -209,6 +209,11 @@ pub struct Physics {
     /// `auto`: on where the Stokes layers damp the first mode by at least
     /// `dimensionless::NEGLIGIBLE_DAMPING_RATIO`.
     pub laminar_viscosity: Switch,
+    /// The front and back walls of a 2D slice, `tank.width` apart, as the friction of their
+    /// Stokes layers (eq. 76). `auto`: on in 2D with no-slip walls and the laminar term running,
+    /// where they damp the first mode by at least `dimensionless::NEGLIGIBLE_DAMPING_RATIO`.
+    /// A 3D tank resolves its side walls and refuses `true`.
+    pub side_walls: Switch,
     pub body_force: bool,
     pub wall_slip: WallSlip,
 }
@@ -340,6 +345,7 @@ impl Default for Physics {
             pressure: true,
             artificial_viscosity: true,
             laminar_viscosity: Switch::On,
+            side_walls: Switch::Auto,
             body_force: true,
             wall_slip: WallSlip::NoSlip,
         }

@@ -2,9 +2,10 @@
 //! concrete values, in the order each needs the last.
 
 use super::dimensionless::{self, Groups, Scales};
-use super::{Scene, SurfaceTensionModel, Switch};
+use super::{Scene, SurfaceTensionModel, Switch, WallSlip};
 use crate::sph::kernel;
 use crate::sph::pairwise_force::Pairwise;
+use crate::sph::stokes_layer::StokesLayer;
 
 /// What a scene's run uses, every `auto` decided.
 #[derive(Clone, Copy, Debug)]
@@ -23,13 +24,17 @@ pub struct Resolved {
     pub groups: Groups,
     /// Whether the laminar viscosity term runs.
     pub laminar_viscosity: bool,
+    /// The front and back walls' friction on a 2D slice (eq. 76) at the first-mode frequency,
+    /// when it runs.
+    pub side_walls: Option<StokesLayer>,
 }
 
 impl Scene {
     /// Resolves, in order: h; the surface-tension model (`auto` by the Bond number of the
     /// given sigma) and its sigma / rho0; the pairwise force's calibration; the sound speed
     /// (which the pairwise force's cohesive pressure can raise); the dimensionless groups; the
-    /// laminar viscosity (`auto` by the Stokes-layer damping ratio, never without a viscosity).
+    /// laminar viscosity (`auto` by the Stokes-layer damping ratio, never without a viscosity);
+    /// the side walls' friction (`auto` likewise, with the laminar term and no-slip walls).
     pub fn resolve(&self) -> Resolved {
         let smoothing_length = self.numerics.h_over_dx * self.numerics.dx;
         let surface_tension = self.surface_tension_model();
@@ -47,6 +52,7 @@ impl Scene {
             Switch::On => true,
             Switch::Auto => groups.viscosity_matters(),
         };
+        let laminar_viscosity = laminar_on && self.fluid.viscosity > 0.0;
         Resolved {
             smoothing_length,
             surface_tension,
@@ -54,8 +60,27 @@ impl Scene {
             pairwise,
             sound_speed,
             groups,
-            laminar_viscosity: laminar_on && self.fluid.viscosity > 0.0,
+            laminar_viscosity,
+            side_walls: self.side_walls(&groups, laminar_viscosity),
         }
+    }
+
+    /// `auto`: on in 2D when no-slip tank walls and the laminar term run and the side walls damp
+    /// the first mode by `dimensionless::NEGLIGIBLE_DAMPING_RATIO` or more; never in 3D, whose
+    /// side walls are particles, nor without a viscosity.
+    fn side_walls(&self, groups: &Groups, laminar_viscosity: bool) -> Option<StokesLayer> {
+        let law = StokesLayer::between_walls(self.fluid.viscosity, groups.sloshing_frequency, self.tank.width);
+        let on = match self.physics.side_walls {
+            Switch::Off => false,
+            Switch::On => true,
+            Switch::Auto => {
+                laminar_viscosity
+                    && self.tank.walls
+                    && self.physics.wall_slip != WallSlip::FreeSlip
+                    && law.damping_ratio() >= dimensionless::NEGLIGIBLE_DAMPING_RATIO
+            }
+        };
+        (on && self.dimension == 2 && self.fluid.viscosity > 0.0).then_some(law)
     }
 
     /// `auto`: CSF where the Bond number rho g L^2 / sigma is below
@@ -100,7 +125,45 @@ impl Scene {
     }
 }
 
+impl Scene {
+    /// The run log's lines on the scene: the dimensionless groups and their verdicts, then the
+    /// first-mode damping that each running term is expected to give.
+    pub fn report(&self) -> Vec<String> {
+        let resolved = self.resolve();
+        let mut lines = resolved.groups.report(self.fluid.viscosity);
+        lines.push(resolved.damping_report(self));
+        lines
+    }
+}
+
 impl Resolved {
+    /// The first-mode damping ratio of each physical damping term, "off" where it does not
+    /// run, their sum, and the artificial viscosity's taken as a viscosity.
+    fn damping_report(&self, scene: &Scene) -> String {
+        let g = &self.groups;
+        let walls = if scene.dimension == 3 { "bottom, end and side walls" } else { "bottom and end walls" };
+        let no_slip_walls = scene.tank.walls && scene.physics.wall_slip != WallSlip::FreeSlip;
+        let terms = [
+            ("bulk viscosity (Lamb)".to_string(), self.laminar_viscosity.then_some(g.bulk_damping_ratio)),
+            (format!("{walls} (eq. 70)"), (self.laminar_viscosity && no_slip_walls).then_some(g.viscous_damping_ratio)),
+            ("2D front and back walls (eq. 76)".to_string(), self.side_walls.map(|law| law.damping_ratio())),
+        ];
+        let each: Vec<String> = terms
+            .iter()
+            .map(|(name, zeta)| match zeta {
+                Some(zeta) => format!("{name} {:.3} %", 100.0 * zeta),
+                None => format!("{name} off"),
+            })
+            .collect();
+        let physical: f64 = terms.iter().filter_map(|(_, zeta)| *zeta).sum();
+        format!(
+            "first-mode damping ratio expected: {}; physical total {:.3} %; the artificial viscosity taken as a viscosity adds {:.3} % (a lower bound: the run's work.* outputs say what each term dissipates, docs/validation.md 6b)",
+            each.join(", "),
+            100.0 * physical,
+            100.0 * g.artificial_damping_ratio
+        )
+    }
+
     /// Wall layers of spacing `step` that fill the kernel support; a sliver under 5 % of a
     /// layer, where W < 1e-6 W(0), is left.
     pub fn wall_layers(&self, step: f64) -> usize {
@@ -141,5 +204,23 @@ mod tests {
         );
         let rejected = Scene::from_toml_str("[physics]\nlaminar_viscosity = \"sometimes\"").unwrap_err().to_string();
         assert!(rejected.contains("expected true, false or \"auto\""));
+    }
+
+    /// `auto` runs the side walls of the default 5 mm slice (eq. 70's 1/B term, 1.8 %), not of
+    /// a 1 m wide one (0.02 %), nor with free-slip walls, nor in 3D.
+    #[test]
+    fn auto_side_walls_follow_their_damping() {
+        let mut scene = Scene::default();
+        let law = scene.resolve().side_walls.expect("side walls in the default slice");
+        assert!((law.damping_ratio() - 0.0178).abs() < 5e-4, "{}", law.damping_ratio());
+        scene.tank.width = 1.0;
+        assert_eq!(scene.resolve().side_walls, None);
+        scene.tank.width = 5e-3;
+        scene.physics.wall_slip = WallSlip::FreeSlip;
+        assert_eq!(scene.resolve().side_walls, None);
+        scene.physics.side_walls = Switch::On;
+        assert!(scene.resolve().side_walls.is_some(), "on when asked for");
+        scene.dimension = 3;
+        assert_eq!(scene.resolve().side_walls, None);
     }
 }

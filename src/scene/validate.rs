@@ -4,7 +4,7 @@
 
 use super::bounds;
 use super::resolve::Resolved;
-use super::{Motion, Scene, SceneError};
+use super::{Motion, Scene, SceneError, Switch};
 use nalgebra::Vector3;
 
 /// Upper bound of the solver's memory per particle, used to refuse scenes that cannot fit.
@@ -57,6 +57,13 @@ impl Scene {
         self.validate_droplet()?;
         self.validate_surface_tension(&resolved)?;
         self.validate_motion()?;
+        if self.dimension == 3 && self.physics.side_walls == Switch::On {
+            return Err(invalid(
+                "physics.side_walls",
+                "true",
+                "is for a 2D slice: a 3D tank has its side walls as particles (use \"auto\" or false)",
+            ));
+        }
         let o = &self.output;
         self.check("output.end_time", o.end_time)?;
         self.check("output.interval", o.interval)?;

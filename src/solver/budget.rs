@@ -43,11 +43,13 @@ pub struct Terms {
     pub tank_motion: f64,
     /// The internal energy the delta-SPH diffusion puts in, sum m P / rho^2 (drho/dt)_diffusion.
     pub density_diffusion: f64,
+    /// The friction of a 2D slice's front and back walls (eq. 76).
+    pub side_walls: f64,
 }
 
 impl Terms {
     /// Each term by name, in the order of the output columns.
-    pub fn named(&self) -> [(&'static str, f64); 7] {
+    pub fn named(&self) -> [(&'static str, f64); 8] {
         [
             ("pressure", self.pressure),
             ("compression", self.compression),
@@ -56,6 +58,7 @@ impl Terms {
             ("surface_tension", self.surface_tension),
             ("tank_motion", self.tank_motion),
             ("density_diffusion", self.density_diffusion),
+            ("side_walls", self.side_walls),
         ]
     }
 
@@ -70,6 +73,7 @@ impl Terms {
             surface_tension: s(self.surface_tension),
             tank_motion: s(self.tank_motion),
             density_diffusion: s(self.density_diffusion),
+            side_walls: s(self.side_walls),
         }
     }
 
@@ -81,6 +85,7 @@ impl Terms {
             + self.surface_tension
             + self.tank_motion
             + self.density_diffusion
+            + self.side_walls
     }
 }
 
@@ -107,6 +112,7 @@ impl Budget {
         w.laminar_viscosity += trapezoid(old.laminar_viscosity, new.laminar_viscosity);
         w.surface_tension += trapezoid(old.surface_tension, new.surface_tension);
         w.tank_motion += trapezoid(old.tank_motion, new.tank_motion);
+        w.side_walls += trapezoid(old.side_walls, new.side_walls);
         self.power = *power;
     }
 

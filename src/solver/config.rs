@@ -9,6 +9,7 @@ use crate::sph::eos::Tait;
 use crate::sph::kernel::WendlandC2;
 use crate::sph::newmark::Newmark;
 use crate::sph::pairwise_force::Pairwise;
+use crate::sph::stokes_layer::StokesLayer;
 use crate::sph::surface_tension::{Csf, Form};
 use crate::sph::timestep::Factors;
 use nalgebra::{SVector, Vector3};
@@ -31,6 +32,8 @@ pub struct Config<const D: usize> {
     pub laminar_viscosity: bool,
     pub body_force: bool,
     pub wall_slip: WallSlip,
+    /// The front and back walls of a 2D slice (eq. 76); None when off.
+    pub side_walls: Option<StokesLayer>,
     pub gravity: Gravity,
     pub fixed_dt: Option<f64>,
     pub max_density_deviation: f64,
@@ -70,6 +73,7 @@ impl<const D: usize> Config<D> {
             laminar_viscosity: resolved.laminar_viscosity,
             body_force: scene.physics.body_force,
             wall_slip: scene.physics.wall_slip,
+            side_walls: resolved.side_walls,
             gravity: Gravity::of(scene),
             fixed_dt: n.fixed_dt,
             max_density_deviation: n.max_density_deviation,

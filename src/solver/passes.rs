@@ -8,7 +8,7 @@
 //! | `extrapolate_walls` | wall pressure, density and no-slip velocity | eqs. 48-49 (Adami et al. 2012) |
 //! | `renormalise` | L_i and the renormalised density gradients | eqs. 20-21 |
 //! | `surface_tension_pass` | the CSF normals, their smoothing, the CSF acceleration | eqs. 25-36, 40 |
-//! | `fluid_rates` | pressure, artificial and laminar viscosity, pairwise force, body force, density diffusion, the loads on the tank | eqs. 16-17, 19, 39, 44, 50, 66 |
+//! | `fluid_rates` | pressure, artificial and laminar viscosity, pairwise force, body force, density diffusion, the 2D side walls' friction, the loads on the tank | eqs. 16-17, 19, 39, 44, 50, 66, 76 |
 //! | `correct` | velocities (and positions for beta > 0) | eqs. 37-38, 61 |
 //! | `limits` | the stability limits of the next step | eq. 60 |
 
@@ -49,6 +49,7 @@ struct Powers {
     laminar_viscosity: f64,
     surface_tension: f64,
     tank_motion: f64,
+    side_walls: f64,
 }
 
 impl<const D: usize> Default for Rates<D> {
@@ -322,6 +323,7 @@ pub(super) fn evaluate<const D: usize>(
         power.laminar_viscosity += m * r.power.laminar_viscosity;
         power.surface_tension += m * r.power.surface_tension;
         power.tank_motion += m * r.power.tank_motion;
+        power.side_walls += m * r.power.side_walls;
     }
     state.loads = loads;
     state.kinematics = *kinematics;
@@ -490,6 +492,15 @@ fn fluid_rates<const D: usize>(
     if config.csf.is_some() {
         rates.acceleration += scratch.csf.acceleration[i];
         rates.power.surface_tension += u_i.dot(&scratch.csf.acceleration[i]);
+    }
+    if let Some(side_walls) = &config.side_walls {
+        // last: the law's added mass takes the acceleration of every other term
+        let a_w = side_walls.acceleration(&u_i, &rates.acceleration);
+        rates.acceleration += a_w;
+        // the side walls are the tank's: the liquid's drag on them is part of the load
+        rates.wall_acceleration += a_w;
+        rates.wall_moment += (to_world(&x_i) - reference).cross(&to_world(&(-a_w * m_i)));
+        rates.power.side_walls = u_i.dot(&a_w);
     }
     rates.diffusion = continuity::diffusion_rate(config.delta, h, c0, rates.diffusion);
     rates

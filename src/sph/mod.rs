@@ -14,6 +14,7 @@ pub mod neighbours;
 pub mod newmark;
 pub mod pairwise_force;
 pub mod renormalisation;
+pub mod stokes_layer;
 pub mod surface_tension;
 pub mod timestep;
 pub mod viscosity;

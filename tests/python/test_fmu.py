@@ -45,6 +45,7 @@ COLUMNS = {
     "work.laminar_viscosity": "work_laminar_viscosity",
     "work.surface_tension": "work_surface_tension",
     "work.density_diffusion": "work_density_diffusion",
+    "work.side_walls": "work_side_walls",
 }
 OUTPUTS = list(COLUMNS)
 
