@@ -52,15 +52,18 @@ fn cases(along: f64, periods: f64) -> Vec<Case> {
     let mut no_slip = millimetre.clone();
     no_slip.physics.wall_slip = WallSlip::NoSlip;
     no_slip.physics.laminar_viscosity = Switch::On;
-    no_slip.physics.side_walls = Switch::Off;
-    let mut side_walls = no_slip.clone();
+    (no_slip.physics.side_walls, no_slip.physics.wall_model) = (Switch::Off, Switch::Off);
+    let mut modelled = no_slip.clone();
+    modelled.physics.wall_model = Switch::On;
+    let mut side_walls = modelled.clone();
     side_walls.physics.side_walls = Switch::On;
     vec![
         Case { name: "metre tank, free-slip", scene: free_decay(metre) },
         Case { name: "millimetre tank (CSF 90 deg), free-slip", scene: free_decay(millimetre) },
         Case { name: "same, alpha = 0", scene: free_decay(no_artificial) },
-        Case { name: "same, no-slip, laminar on", scene: free_decay(no_slip) },
-        Case { name: "same, and the 2D side walls (B = 5 mm)", scene: free_decay(side_walls) },
+        Case { name: "same, no-slip, laminar on, walls resolved", scene: free_decay(no_slip) },
+        Case { name: "same, walls modelled (eq. 77)", scene: free_decay(modelled) },
+        Case { name: "same, and the 2D side walls (eq. 76, B = 5 mm)", scene: free_decay(side_walls) },
     ]
 }
 
@@ -72,9 +75,9 @@ fn first_mode(scene: &Scene) -> f64 {
 fn main() {
     let options = Options::parse();
     println!(
-        "| case | dx | zeta fitted | zeta of the dissipation | artificial viscosity | laminar viscosity | density diffusion | pressure + compression | side walls | surface tension | residual | steps |"
+        "| case | dx | zeta fitted | zeta of the dissipation | artificial viscosity | laminar viscosity | density diffusion | pressure + compression | wall model | side walls | surface tension | residual | steps |"
     );
-    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     for case in cases(options.along, options.periods) {
         let scene = &case.scene;
         let observer = Observer::new(scene);
@@ -101,7 +104,7 @@ fn main() {
         let w = &last.work;
         let percent = |z: f64| format!("{:.3} %", 100.0 * z);
         println!(
-            "| {} | L/{} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | L/{} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             case.name,
             options.along,
             percent(fitted),
@@ -110,6 +113,7 @@ fn main() {
             percent(zeta(w.laminar_viscosity)),
             percent(zeta(w.density_diffusion)),
             percent(zeta(w.pressure + w.compression)),
+            percent(zeta(w.wall_model)),
             percent(zeta(w.side_walls)),
             percent(zeta(w.surface_tension)),
             percent(zeta(last.budget_residual)),

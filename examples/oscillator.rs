@@ -299,21 +299,27 @@ fn run_sweep(options: &Options, (start, end, count): (f64, f64, usize)) -> Resul
     Ok(())
 }
 
-/// Frequency and damping ratio of each free decay beside the bare structure's analytic values:
-/// omega_d = omega_n sqrt(1 - zeta^2), and the fitted ratio lambda / omega_d = zeta / sqrt(1 - zeta^2).
-fn print_free_decay(structure: &Structure, runs: &[(&str, &Run)], two_modes: Option<(&Run, TankModel)>) {
-    let (omega_n, zeta) = (structure.natural_frequency(), structure.damping_ratio());
-    let root = (1.0 - zeta * zeta).sqrt();
+/// Frequency and damping ratio of each free decay beside the bare structure's analytic values
+/// and the 2-DOF equivalent model's two modes (the sloshing mode with the theory's damping and
+/// the walls' frequency drop): omega_d = omega_n sqrt(1 - zeta^2), and the fitted ratio
+/// lambda / omega_d = zeta / sqrt(1 - zeta^2). With `two_modes`, the coupled run's two modes
+/// by the matrix pencil method.
+fn print_free_decay(structure: &Structure, runs: &[(&str, &Run)], tank: &TankModel, two_modes: Option<&Run>) {
+    let damped = |(omega, zeta): (f64, f64)| {
+        let root = (1.0 - zeta * zeta).sqrt();
+        (omega * root / (2.0 * PI), 100.0 * zeta / root)
+    };
     println!("| run | f_d [Hz] | lambda / omega_d [%] |");
     println!("| --- | --- | --- |");
-    println!("| bare structure, analytic | {:.5} | {:.5} |", omega_n * root / (2.0 * PI), 100.0 * zeta / root);
+    let (f, ratio) = damped((structure.natural_frequency(), structure.damping_ratio()));
+    println!("| bare structure, analytic | {f:.5} | {ratio:.5} |");
     for (name, run) in runs {
         match run.damped_frequency() {
             Some((omega, ratio)) => println!("| {name} | {:.5} | {:.5} |", omega / (2.0 * PI), 100.0 * ratio),
             None => println!("| {name} | no oscillation | |"),
         }
     }
-    if let Some((run, tank)) = two_modes {
+    if let Some(run) = two_modes {
         let step = run.samples.get(1).map_or(0.0, |s| s.t);
         let modes = analysis::damped_modes(&run.displacements(), step, 2).unwrap_or_default();
         for (k, (omega, ratio)) in modes.iter().enumerate() {
@@ -324,22 +330,24 @@ fn print_free_decay(structure: &Structure, runs: &[(&str, &Run)], two_modes: Opt
                 100.0 * ratio
             );
         }
-        let sloshing_mass = tank.liquid_mass * reference::sloshing_mass_fraction(1, tank.length, tank.depth);
-        let omega_1 = reference::sloshing_frequency(1, tank.length, tank.depth, 9.81, tank.sigma_over_rho);
-        let (lower, upper) = reference::tuned_damper_frequencies(
-            structure.mass,
-            structure.stiffness,
-            tank.liquid_mass,
-            sloshing_mass,
-            omega_1,
-        );
-        println!(
-            "| 2-DOF equivalent model (f_1 = {:.4} Hz, m_1 = {sloshing_mass:.4e} kg), modes 1 and 2 | {:.5}, {:.5} | |",
-            omega_1 / (2.0 * PI),
-            lower / (2.0 * PI),
-            upper / (2.0 * PI)
-        );
     }
+    let sloshing_mass = tank.liquid_mass * reference::sloshing_mass_fraction(1, tank.length, tank.depth);
+    let omega_1 = reference::sloshing_frequency(1, tank.length, tank.depth, 9.81, tank.sigma_over_rho);
+    // the walls' Stokes layers lower the sloshing mode by zeta_walls omega_1 (linear viscous theory)
+    let viscous_omega_1 = omega_1 * (1.0 - tank.wall_damping_ratio);
+    let modes = reference::tuned_damper_modes(
+        (structure.mass, structure.stiffness, structure.linear_damping),
+        tank.liquid_mass,
+        sloshing_mass,
+        viscous_omega_1,
+        tank.damping_ratio,
+    );
+    let ((f_1, ratio_1), (f_2, ratio_2)) = (damped(modes[0]), damped(modes[1]));
+    println!(
+        "| 2-DOF equivalent model (f_1 = {:.4} Hz, m_1 = {sloshing_mass:.4e} kg, the theory's zeta_1 = {:.3} %), modes 1 and 2 | {f_1:.5}, {f_2:.5} | {ratio_1:.5}, {ratio_2:.5} |",
+        viscous_omega_1 / (2.0 * PI),
+        100.0 * tank.damping_ratio,
+    );
 }
 
 /// What linear sloshing theory needs of the tank.
@@ -349,15 +357,23 @@ struct TankModel {
     length: f64,
     depth: f64,
     sigma_over_rho: f64,
+    /// The first-mode damping ratio the running physical terms give in theory, and the part of
+    /// it from the walls' Stokes layers.
+    damping_ratio: f64,
+    wall_damping_ratio: f64,
 }
 
 impl TankModel {
-    fn of(tank: &mut FmuTank) -> Result<Self, CouplingError> {
+    fn of(tank: &mut FmuTank, parameters: &[(String, f64)]) -> Result<Self, CouplingError> {
+        let scene = fmu_tank::scene_of(parameters)?;
+        let resolved = scene.resolve();
         Ok(Self {
             liquid_mass: tank.liquid_mass()?,
             length: tank.real("tank.length")?,
             depth: tank.real("fill.height")?,
             sigma_over_rho: tank.sigma_over_rho()?,
+            damping_ratio: resolved.physical_damping_ratio(&scene),
+            wall_damping_ratio: resolved.wall_damping_ratio(&scene),
         })
     }
 }
@@ -392,7 +408,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let scheme = options.scheme();
     let mut tank = FmuTank::load(&options.fmu, &options.parameters, options.end_time)?;
     let output_names = coupling::CoupledTank::output_names(&tank);
-    let model = TankModel::of(&mut tank)?;
+    let model = TankModel::of(&mut tank, &options.parameters)?;
     println!("liquid mass {:e} kg, m_liq / M = {:e}", model.liquid_mass, model.liquid_mass / oscillator.structure.mass);
     let started = std::time::Instant::now();
     let coupled = coupling::run(&oscillator, &mut tank, options.x0, 0.0, options.step, options.end_time, scheme)?;
@@ -432,11 +448,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     plot_run(&options.out.join("coupled.png"), &title, &coupled, Some(&bare))?;
     println!("wrote {} and {}", options.out.join("coupled.csv").display(), options.out.join("coupled.png").display());
     if matches!(oscillator.forcing, Forcing::None) && options.x0 != 0.0 {
-        let two_modes = options.two_modes.then_some((&coupled, model));
         print_free_decay(
             &oscillator.structure,
             &[("bare structure, Newmark", &bare), ("with the tank", &coupled)],
-            two_modes,
+            &model,
+            options.two_modes.then_some(&coupled),
         );
     }
     match coupled.stopped {

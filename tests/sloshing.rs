@@ -7,7 +7,7 @@ use slosh::studies::validation::{forced_surge, free_decay};
 
 fn check_free_decay(dimension: usize, (measured, expected, zeta): (f64, f64, f64)) {
     eprintln!(
-        "{dimension}D linear sloshing: omega_1 {measured:.4} vs theory {expected:.4} rad/s ({:+.3} %), damping ratio {zeta:.4}",
+        "{dimension}D linear sloshing: omega_1 {measured:.6} vs theory {expected:.6} rad/s ({:+.4} %), damping ratio {zeta:.4}",
         100.0 * (measured / expected - 1.0)
     );
     assert!((measured / expected - 1.0).abs() < 0.01);

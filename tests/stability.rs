@@ -5,7 +5,7 @@ use nalgebra::Vector3;
 use slosh::scene::{Scene, SurfaceTensionModel};
 use slosh::solver::frame::TankKinematics;
 use slosh::solver::{Solver, SolverError};
-use slosh::studies::stability::{at_rest, gravity_tank, surge};
+use slosh::studies::stability::{at_rest, gravity_tank, stokes_layers, surge};
 
 /// The 7.2 mm gravity-only tank, coarse.
 fn tank() -> Scene {
@@ -87,6 +87,15 @@ fn frequency_extremes_and_resonance_end_bounded_or_refused() {
     bounded_or_refused("A = 0.01 L at 0.1 f1", &surge(tank(), 0.01, 0.1, 2.0));
     bounded_or_refused("A = 1e-3 L at 10 f1", &surge(tank(), 1e-3, 10.0, 10.0));
     bounded_or_refused("A = 1e-3 L at f1, 20 periods", &surge(tank(), 1e-3, 1.0, 20.0));
+}
+
+/// The walls' Stokes layers (eqs. 76-77) at the extremes where their added mass meets the
+/// largest accelerations: roof impact, 20 periods at resonance, and water's surface tension.
+#[test]
+fn stokes_layer_terms_end_bounded_or_refused() {
+    bounded_or_refused("Stokes layers, A = 0.1 L at f1 (roof impact)", &stokes_layers(surge(tank(), 0.1, 1.0, 5.0)));
+    bounded_or_refused("Stokes layers, A = 1e-3 L at f1, 20 periods", &stokes_layers(surge(tank(), 1e-3, 1.0, 20.0)));
+    bounded_or_refused("Stokes layers, Bond 6.97 (water), Mach rule", &stokes_layers(capillary(6.97, None)));
 }
 
 #[test]

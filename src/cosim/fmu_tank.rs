@@ -3,6 +3,8 @@
 //! importer's side of the FMI boundary (examples/oscillator.rs, tests/coupling.rs).
 
 use crate::cosim::coupling::{CoupledTank, CouplingError};
+use crate::fmi::variables::Values;
+use crate::scene::Scene;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, FmuState, InstanceCS};
 use fmi::fmi2::schema::ScalarVariableElement;
@@ -24,6 +26,16 @@ pub struct FmuTank {
     force: u32,
     outputs: Vec<u32>,
     saved: Option<FmuState>,
+}
+
+/// The scene SloshingTank.fmu runs with `parameters` (its defaults for the rest), for what
+/// linear theory needs of it: the damping its physical terms are expected to give.
+pub fn scene_of(parameters: &[(String, f64)]) -> Result<Scene, CouplingError> {
+    let mut values = Values::default();
+    for (name, value) in parameters {
+        values.set_parameter(name, *value).map_err(tank_error)?;
+    }
+    Ok(values.scene)
 }
 
 fn tank_error(what: impl std::fmt::Display) -> CouplingError {

@@ -19,6 +19,23 @@ pub struct Values {
 }
 
 impl Values {
+    /// Sets the parameter `name` from a number as a master sets it (an Integer rounded, a
+    /// Boolean true when nonzero), unchecked: for studies that need the scene an FMU runs
+    /// with the parameters they give it.
+    pub fn set_parameter(&mut self, name: &str, value: f64) -> Result<(), String> {
+        let variable = VARIABLES
+            .iter()
+            .find(|v| v.name == name && v.causality == Causality::Parameter)
+            .ok_or_else(|| format!("no parameter {name}"))?;
+        match variable.access {
+            Access::Real { set: Some(set), .. } => set(self, value),
+            Access::Integer { set: Some(set), .. } => set(self, value.round() as i32),
+            Access::Boolean { set: Some(set), .. } => set(self, value != 0.0),
+            _ => return Err(format!("{name} is not set from a number")),
+        }
+        Ok(())
+    }
+
     /// An output of the last communication point; 0 before the first one.
     fn output(&self, read: impl Fn(&Diagnostics) -> f64) -> f64 {
         self.outputs.as_ref().map_or(0.0, read)
@@ -398,6 +415,13 @@ pub static VARIABLES: &[Variable] = &[
         "friction of the front and back walls, tank.width apart, on a 2D slice (formulation eq. 76): 0 off, 1 on (2D only), 2 auto (on in 2D with no-slip walls and the laminar term where they damp the first mode by 0.1 % or more)",
         switch!(scene.physics.side_walls),
     ),
+    enumeration(
+        "physics.wall_model",
+        29,
+        3,
+        "the no-slip walls' Stokes layers as a wall shear on the liquid beside them (formulation eq. 77) instead of resolved by the laminar term: 0 off, 1 on, 2 auto (on where the layer is thinner than one particle spacing)",
+        switch!(scene.physics.wall_model),
+    ),
     input("tank.acceleration.x", 100, "m/s2", "tank acceleration along x (tank axes)", real!(acceleration[0])),
     input(
         "tank.acceleration.y",
@@ -546,6 +570,13 @@ pub static VARIABLES: &[Variable] = &[
         Some("J"),
         "work of the 2D slice's front and back walls (physics.side_walls) on the liquid since the start (<= 0 over a period: their dissipation)",
         real_output!(work.side_walls),
+    ),
+    output(
+        "work.wall_model",
+        224,
+        Some("J"),
+        "work of the modelled Stokes layers of the tank's walls (physics.wall_model) on the liquid since the start (<= 0 over a period: their dissipation)",
+        real_output!(work.wall_model),
     ),
     output(
         "energy.budget_residual",

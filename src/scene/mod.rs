@@ -214,6 +214,10 @@ pub struct Physics {
     /// where they damp the first mode by at least `dimensionless::NEGLIGIBLE_DAMPING_RATIO`.
     /// A 3D tank resolves its side walls and refuses `true`.
     pub side_walls: Switch,
+    /// The no-slip walls' Stokes layers as a wall shear on the liquid beside them (eq. 77)
+    /// instead of resolved by the laminar term. `auto`: where the layer is thinner than
+    /// `resolve::WALL_MODEL_BELOW` particle spacings.
+    pub wall_model: Switch,
     pub body_force: bool,
     pub wall_slip: WallSlip,
 }
@@ -346,6 +350,7 @@ impl Default for Physics {
             artificial_viscosity: true,
             laminar_viscosity: Switch::On,
             side_walls: Switch::Auto,
+            wall_model: Switch::Auto,
             body_force: true,
             wall_slip: WallSlip::NoSlip,
         }

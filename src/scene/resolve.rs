@@ -7,6 +7,10 @@ use crate::sph::kernel;
 use crate::sph::pairwise_force::Pairwise;
 use crate::sph::stokes_layer::StokesLayer;
 
+/// `auto` models the walls' Stokes layers (eq. 77) where they are thinner than this many
+/// particle spacings, sqrt(2 nu / omega_1) / dx; thicker ones the laminar term resolves.
+pub const WALL_MODEL_BELOW: f64 = 1.0;
+
 /// What a scene's run uses, every `auto` decided.
 #[derive(Clone, Copy, Debug)]
 pub struct Resolved {
@@ -24,9 +28,13 @@ pub struct Resolved {
     pub groups: Groups,
     /// Whether the laminar viscosity term runs.
     pub laminar_viscosity: bool,
-    /// The front and back walls' friction on a 2D slice (eq. 76) at the first-mode frequency,
-    /// when it runs.
-    pub side_walls: Option<StokesLayer>,
+    /// The Stokes-layer law at the first-mode frequency (eqs. 76-77).
+    pub stokes_layer: StokesLayer,
+    /// The friction rate of a 2D slice's front and back walls (eq. 76) [1/s], when it runs.
+    pub side_walls: Option<f64>,
+    /// Whether the tank's no-slip walls are modelled by their Stokes layers (eq. 77) instead
+    /// of resolved by the laminar term's wall pairs.
+    pub wall_model: bool,
 }
 
 impl Scene {
@@ -34,7 +42,8 @@ impl Scene {
     /// given sigma) and its sigma / rho0; the pairwise force's calibration; the sound speed
     /// (which the pairwise force's cohesive pressure can raise); the dimensionless groups; the
     /// laminar viscosity (`auto` by the Stokes-layer damping ratio, never without a viscosity);
-    /// the side walls' friction (`auto` likewise, with the laminar term and no-slip walls).
+    /// the side walls' friction (`auto` likewise, with the laminar term and no-slip walls); the
+    /// wall model (`auto` by the Stokes layer's thickness in spacings).
     pub fn resolve(&self) -> Resolved {
         let smoothing_length = self.numerics.h_over_dx * self.numerics.dx;
         let surface_tension = self.surface_tension_model();
@@ -53,6 +62,8 @@ impl Scene {
             Switch::Auto => groups.viscosity_matters(),
         };
         let laminar_viscosity = laminar_on && self.fluid.viscosity > 0.0;
+        let stokes_layer = StokesLayer::new(self.fluid.viscosity, groups.sloshing_frequency);
+        let viscous_walls = laminar_viscosity && self.tank.walls && self.physics.wall_slip != WallSlip::FreeSlip;
         Resolved {
             smoothing_length,
             surface_tension,
@@ -61,26 +72,34 @@ impl Scene {
             sound_speed,
             groups,
             laminar_viscosity,
-            side_walls: self.side_walls(&groups, laminar_viscosity),
+            stokes_layer,
+            side_walls: self.side_walls(&stokes_layer, viscous_walls),
+            wall_model: self.wall_model(&groups, viscous_walls),
         }
     }
 
-    /// `auto`: on in 2D when no-slip tank walls and the laminar term run and the side walls damp
+    /// `auto`: on in 2D with no-slip tank walls and the laminar term where the side walls damp
     /// the first mode by `dimensionless::NEGLIGIBLE_DAMPING_RATIO` or more; never in 3D, whose
     /// side walls are particles, nor without a viscosity.
-    fn side_walls(&self, groups: &Groups, laminar_viscosity: bool) -> Option<StokesLayer> {
-        let law = StokesLayer::between_walls(self.fluid.viscosity, groups.sloshing_frequency, self.tank.width);
+    fn side_walls(&self, law: &StokesLayer, viscous_walls: bool) -> Option<f64> {
+        let rate = law.between_walls(self.tank.width);
         let on = match self.physics.side_walls {
             Switch::Off => false,
             Switch::On => true,
-            Switch::Auto => {
-                laminar_viscosity
-                    && self.tank.walls
-                    && self.physics.wall_slip != WallSlip::FreeSlip
-                    && law.damping_ratio() >= dimensionless::NEGLIGIBLE_DAMPING_RATIO
-            }
+            Switch::Auto => viscous_walls && law.damping_ratio(rate) >= dimensionless::NEGLIGIBLE_DAMPING_RATIO,
         };
-        (on && self.dimension == 2 && self.fluid.viscosity > 0.0).then_some(law)
+        (on && self.dimension == 2 && self.fluid.viscosity > 0.0).then_some(rate)
+    }
+
+    /// `auto`: on with no-slip tank walls and the laminar term where the Stokes layer is thinner
+    /// than `WALL_MODEL_BELOW` spacings; never without walls or a viscosity.
+    fn wall_model(&self, groups: &Groups, viscous_walls: bool) -> bool {
+        let on = match self.physics.wall_model {
+            Switch::Off => false,
+            Switch::On => true,
+            Switch::Auto => viscous_walls && groups.particles_across_stokes_layer < WALL_MODEL_BELOW,
+        };
+        on && self.tank.walls && self.fluid.viscosity > 0.0
     }
 
     /// `auto`: CSF where the Bond number rho g L^2 / sigma is below
@@ -131,36 +150,66 @@ impl Scene {
     pub fn report(&self) -> Vec<String> {
         let resolved = self.resolve();
         let mut lines = resolved.groups.report(self.fluid.viscosity);
-        lines.push(resolved.damping_report(self));
+        if self.sloshes() {
+            lines.push(resolved.damping_report(self));
+        }
         lines
+    }
+
+    /// Whether the liquid has a sloshing first mode: a layer in a closed tank.
+    fn sloshes(&self) -> bool {
+        self.tank.walls && !self.tank.periodic_x && self.fill.height > 0.0
     }
 }
 
 impl Resolved {
-    /// The first-mode damping ratio of each physical damping term, "off" where it does not
-    /// run, their sum, and the artificial viscosity's taken as a viscosity.
-    fn damping_report(&self, scene: &Scene) -> String {
+    /// Each physical damping term by name with the first-mode damping ratio that theory gives
+    /// it, None where it does not run: the bulk viscosity (Lamb), the tank walls' Stokes layers
+    /// (eq. 70), the 2D side walls' (eq. 76).
+    fn damping_terms(&self, scene: &Scene) -> [(String, Option<f64>); 3] {
         let g = &self.groups;
         let walls = if scene.dimension == 3 { "bottom, end and side walls" } else { "bottom and end walls" };
         let no_slip_walls = scene.tank.walls && scene.physics.wall_slip != WallSlip::FreeSlip;
-        let terms = [
+        [
             ("bulk viscosity (Lamb)".to_string(), self.laminar_viscosity.then_some(g.bulk_damping_ratio)),
-            (format!("{walls} (eq. 70)"), (self.laminar_viscosity && no_slip_walls).then_some(g.viscous_damping_ratio)),
-            ("2D front and back walls (eq. 76)".to_string(), self.side_walls.map(|law| law.damping_ratio())),
-        ];
-        let each: Vec<String> = terms
+            (
+                format!("{walls} (eq. 70, {})", if self.wall_model { "modelled, eq. 77" } else { "resolved" }),
+                (self.laminar_viscosity && no_slip_walls || self.wall_model).then_some(g.viscous_damping_ratio),
+            ),
+            (
+                "2D front and back walls (eq. 76)".to_string(),
+                self.side_walls.map(|k| self.stokes_layer.damping_ratio(k)),
+            ),
+        ]
+    }
+
+    /// The first-mode damping ratio that theory gives the physical terms that run, summed.
+    pub fn physical_damping_ratio(&self, scene: &Scene) -> f64 {
+        self.damping_terms(scene).iter().filter_map(|(_, zeta)| *zeta).sum()
+    }
+
+    /// The part of it from the walls' Stokes layers, which also lower omega_1 by as much
+    /// (their shear leads the velocity by 45 degrees, eq. 76), unlike the bulk viscosity's.
+    pub fn wall_damping_ratio(&self, scene: &Scene) -> f64 {
+        self.damping_terms(scene)[1..].iter().filter_map(|(_, zeta)| *zeta).sum()
+    }
+
+    /// The first-mode damping ratio of each physical damping term, "off" where it does not
+    /// run, their sum, and the artificial viscosity's taken as a viscosity.
+    fn damping_report(&self, scene: &Scene) -> String {
+        let each: Vec<String> = self
+            .damping_terms(scene)
             .iter()
             .map(|(name, zeta)| match zeta {
                 Some(zeta) => format!("{name} {:.3} %", 100.0 * zeta),
                 None => format!("{name} off"),
             })
             .collect();
-        let physical: f64 = terms.iter().filter_map(|(_, zeta)| *zeta).sum();
         format!(
             "first-mode damping ratio expected: {}; physical total {:.3} %; the artificial viscosity taken as a viscosity adds {:.3} % (a lower bound: the run's work.* outputs say what each term dissipates, docs/validation.md 6b)",
             each.join(", "),
-            100.0 * physical,
-            100.0 * g.artificial_damping_ratio
+            100.0 * self.physical_damping_ratio(scene),
+            100.0 * self.groups.artificial_damping_ratio
         )
     }
 
@@ -211,8 +260,9 @@ mod tests {
     #[test]
     fn auto_side_walls_follow_their_damping() {
         let mut scene = Scene::default();
-        let law = scene.resolve().side_walls.expect("side walls in the default slice");
-        assert!((law.damping_ratio() - 0.0178).abs() < 5e-4, "{}", law.damping_ratio());
+        let resolved = scene.resolve();
+        let zeta = resolved.stokes_layer.damping_ratio(resolved.side_walls.expect("side walls in the default slice"));
+        assert!((zeta - 0.0178).abs() < 5e-4, "{zeta}");
         scene.tank.width = 1.0;
         assert_eq!(scene.resolve().side_walls, None);
         scene.tank.width = 5e-3;

@@ -45,11 +45,13 @@ pub struct Terms {
     pub density_diffusion: f64,
     /// The friction of a 2D slice's front and back walls (eq. 76).
     pub side_walls: f64,
+    /// The modelled Stokes layers of the tank's walls (eq. 77).
+    pub wall_model: f64,
 }
 
 impl Terms {
     /// Each term by name, in the order of the output columns.
-    pub fn named(&self) -> [(&'static str, f64); 8] {
+    pub fn named(&self) -> [(&'static str, f64); 9] {
         [
             ("pressure", self.pressure),
             ("compression", self.compression),
@@ -59,6 +61,7 @@ impl Terms {
             ("tank_motion", self.tank_motion),
             ("density_diffusion", self.density_diffusion),
             ("side_walls", self.side_walls),
+            ("wall_model", self.wall_model),
         ]
     }
 
@@ -74,6 +77,7 @@ impl Terms {
             tank_motion: s(self.tank_motion),
             density_diffusion: s(self.density_diffusion),
             side_walls: s(self.side_walls),
+            wall_model: s(self.wall_model),
         }
     }
 
@@ -86,6 +90,7 @@ impl Terms {
             + self.tank_motion
             + self.density_diffusion
             + self.side_walls
+            + self.wall_model
     }
 }
 
@@ -113,6 +118,7 @@ impl Budget {
         w.surface_tension += trapezoid(old.surface_tension, new.surface_tension);
         w.tank_motion += trapezoid(old.tank_motion, new.tank_motion);
         w.side_walls += trapezoid(old.side_walls, new.side_walls);
+        w.wall_model += trapezoid(old.wall_model, new.wall_model);
         self.power = *power;
     }
 

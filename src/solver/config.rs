@@ -32,8 +32,13 @@ pub struct Config<const D: usize> {
     pub laminar_viscosity: bool,
     pub body_force: bool,
     pub wall_slip: WallSlip,
-    /// The front and back walls of a 2D slice (eq. 76); None when off.
-    pub side_walls: Option<StokesLayer>,
+    /// The Stokes-layer law of the side walls and the wall model (eqs. 76-77); None when
+    /// neither runs.
+    pub stokes_layer: Option<StokesLayer>,
+    /// The friction rate of a 2D slice's front and back walls (eq. 76) [1/s]; 0 when off.
+    pub side_wall_rate: f64,
+    /// The axes whose walls the wall model stands for (eq. 77); none when it is off.
+    pub modelled_walls: [bool; D],
     pub gravity: Gravity,
     pub fixed_dt: Option<f64>,
     pub max_density_deviation: f64,
@@ -72,8 +77,11 @@ impl<const D: usize> Config<D> {
             artificial_viscosity: scene.physics.artificial_viscosity && n.alpha > 0.0,
             laminar_viscosity: resolved.laminar_viscosity,
             body_force: scene.physics.body_force,
-            wall_slip: scene.physics.wall_slip,
-            side_walls: resolved.side_walls,
+            // the model replaces the resolved layer: free-slip walls, no laminar wall pairs
+            wall_slip: if resolved.wall_model { WallSlip::FreeSlip } else { scene.physics.wall_slip },
+            stokes_layer: (resolved.side_walls.is_some() || resolved.wall_model).then_some(resolved.stokes_layer),
+            side_wall_rate: resolved.side_walls.unwrap_or(0.0),
+            modelled_walls: std::array::from_fn(|axis| resolved.wall_model && !(axis == 0 && scene.tank.periodic_x)),
             gravity: Gravity::of(scene),
             fixed_dt: n.fixed_dt,
             max_density_deviation: n.max_density_deviation,

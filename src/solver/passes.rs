@@ -8,7 +8,7 @@
 //! | `extrapolate_walls` | wall pressure, density and no-slip velocity | eqs. 48-49 (Adami et al. 2012) |
 //! | `renormalise` | L_i and the renormalised density gradients | eqs. 20-21 |
 //! | `surface_tension_pass` | the CSF normals, their smoothing, the CSF acceleration | eqs. 25-36, 40 |
-//! | `fluid_rates` | pressure, artificial and laminar viscosity, pairwise force, body force, density diffusion, the 2D side walls' friction, the loads on the tank | eqs. 16-17, 19, 39, 44, 50, 66, 76 |
+//! | `fluid_rates` | pressure, artificial and laminar viscosity, pairwise force, body force, density diffusion, the 2D side walls' friction and the wall model, the loads on the tank | eqs. 16-17, 19, 39, 44, 50, 66, 76-77 |
 //! | `correct` | velocities (and positions for beta > 0) | eqs. 37-38, 61 |
 //! | `limits` | the stability limits of the next step | eq. 60 |
 
@@ -24,6 +24,7 @@ use crate::sph::eos::Tait;
 use crate::sph::momentum;
 use crate::sph::neighbours::CellGrid;
 use crate::sph::renormalisation::{self, Renormalised};
+use crate::sph::stokes_layer::StokesLayer;
 use crate::sph::surface_tension::{self, Csf, Neighbourhood};
 use crate::sph::timestep::Limits;
 use crate::sph::viscosity;
@@ -50,6 +51,7 @@ struct Powers {
     surface_tension: f64,
     tank_motion: f64,
     side_walls: f64,
+    wall_model: f64,
 }
 
 impl<const D: usize> Default for Rates<D> {
@@ -324,6 +326,7 @@ pub(super) fn evaluate<const D: usize>(
         power.surface_tension += m * r.power.surface_tension;
         power.tank_motion += m * r.power.tank_motion;
         power.side_walls += m * r.power.side_walls;
+        power.wall_model += m * r.power.wall_model;
     }
     state.loads = loads;
     state.kinematics = *kinematics;
@@ -414,6 +417,31 @@ fn surface_tension_pass<const D: usize>(config: &Config<D>, csf: &Csf, p: &Parti
         .for_each(|(i, out)| *out = surface_tension::csf_acceleration(csf, &nb, normals, smoothed, i));
 }
 
+/// Eqs. 76-77 on a liquid particle, after every other term so that the law's added mass takes
+/// their acceleration: the 2D side walls' friction and the modelled walls' shear, with their
+/// drag on the tank in the load and each one's power by its share of each component's rate.
+fn stokes_layers<const D: usize>(
+    config: &Config<D>,
+    law: &StokesLayer,
+    x_i: &SVector<f64, D>,
+    u_i: &SVector<f64, D>,
+    m_i: f64,
+    rates: &mut Rates<D>,
+) {
+    let side = SVector::<f64, D>::repeat(config.side_wall_rate);
+    let walls = law.in_box(x_i, &config.tank_extent, &config.modelled_walls, config.dx);
+    let rate = side + walls;
+    let a_w = law.acceleration(&rate, u_i, &rates.acceleration);
+    rates.acceleration += a_w;
+    rates.wall_acceleration += a_w;
+    rates.wall_moment += (to_world(x_i) - config.reference_point).cross(&to_world(&(-a_w * m_i)));
+    for b in (0..D).filter(|&b| rate[b] > 0.0) {
+        let power = u_i[b] * a_w[b] / rate[b];
+        rates.power.side_walls += power * side[b];
+        rates.power.wall_model += power * walls[b];
+    }
+}
+
 /// Eq. 16 and the delta-SPH rate of liquid particle i, and what its wall neighbours take.
 fn fluid_rates<const D: usize>(
     config: &Config<D>,
@@ -493,14 +521,8 @@ fn fluid_rates<const D: usize>(
         rates.acceleration += scratch.csf.acceleration[i];
         rates.power.surface_tension += u_i.dot(&scratch.csf.acceleration[i]);
     }
-    if let Some(side_walls) = &config.side_walls {
-        // last: the law's added mass takes the acceleration of every other term
-        let a_w = side_walls.acceleration(&u_i, &rates.acceleration);
-        rates.acceleration += a_w;
-        // the side walls are the tank's: the liquid's drag on them is part of the load
-        rates.wall_acceleration += a_w;
-        rates.wall_moment += (to_world(&x_i) - reference).cross(&to_world(&(-a_w * m_i)));
-        rates.power.side_walls = u_i.dot(&a_w);
+    if let Some(law) = &config.stokes_layer {
+        stokes_layers(config, law, &x_i, &u_i, m_i, &mut rates);
     }
     rates.diffusion = continuity::diffusion_rate(config.delta, h, c0, rates.diffusion);
     rates

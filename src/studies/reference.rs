@@ -1,6 +1,7 @@
 //! Analytic solutions and experimental data the validation compares against
 //! (shared/reference/analytic.md, shared/reference/dam_break.md).
 
+use nalgebra::{Matrix2, Matrix4};
 use std::f64::consts::PI;
 
 /// omega_n of the n-th linear sloshing mode (eq. 68): the scene's estimate, which `auto` decides by.
@@ -74,6 +75,33 @@ pub fn tuned_damper_frequencies(
     let b = stiffness * sloshing_mass + k1 * (mass + liquid_mass);
     let root = (b * b - 4.0 * a * stiffness * k1).sqrt();
     (((b - root) / (2.0 * a)).sqrt(), ((b + root) / (2.0 * a)).sqrt())
+}
+
+/// The two modes (omega_n [rad/s], zeta) of the 2-DOF model of `tuned_damper_frequencies`
+/// with the structure's dashpot `structure_damping` = C1 [N s/m] and the sloshing mass damped
+/// at the ratio `sloshing_damping` of its own mode, c_1 = 2 zeta_1 m_1 omega_1 on y': from the
+/// eigenvalues lambda = omega_n (-zeta +- i sqrt(1 - zeta^2)) of M q'' + C q' + K q = 0,
+/// q = (x, y), M = [[M + m_liq, m_1], [m_1, m_1]], C = diag(C1, c_1), K = diag(K, k_1). Lower
+/// mode first.
+pub fn tuned_damper_modes(
+    (mass, stiffness, structure_damping): (f64, f64, f64),
+    liquid_mass: f64,
+    sloshing_mass: f64,
+    sloshing_frequency: f64,
+    sloshing_damping: f64,
+) -> [(f64, f64); 2] {
+    let (m1, w1) = (sloshing_mass, sloshing_frequency);
+    let inverse_mass = Matrix2::new(mass + liquid_mass, m1, m1, m1).try_inverse().expect("positive masses");
+    let stiffness = Matrix2::new(stiffness, 0.0, 0.0, m1 * w1 * w1);
+    let damping = Matrix2::new(structure_damping, 0.0, 0.0, 2.0 * sloshing_damping * m1 * w1);
+    let mut state = Matrix4::zeros();
+    state.fixed_view_mut::<2, 2>(0, 2).copy_from(&Matrix2::identity());
+    state.fixed_view_mut::<2, 2>(2, 0).copy_from(&(-inverse_mass * stiffness));
+    state.fixed_view_mut::<2, 2>(2, 2).copy_from(&(-inverse_mass * damping));
+    let mut modes: Vec<(f64, f64)> =
+        state.complex_eigenvalues().iter().filter(|l| l.im > 0.0).map(|l| (l.norm(), -l.re / l.norm())).collect();
+    modes.sort_by(|a, b| a.0.total_cmp(&b.0));
+    [modes[0], modes[1]]
 }
 
 /// Amplitude of the horizontal force under surge x = X sin(Omega t) from linear potential
@@ -152,6 +180,23 @@ mod tests {
             tuned_damper_frequencies(mass, (mass + liquid) * omega_1 * omega_1, liquid, sloshing, omega_1);
         assert!((lower / (omega_1 / (1.0 + mu.sqrt()).sqrt()) - 1.0).abs() < 1e-12);
         assert!((upper / (omega_1 / (1.0 - mu.sqrt()).sqrt()) - 1.0).abs() < 1e-12);
+    }
+
+    /// Undamped, the eigenvalues give the quartic's roots; with a sloshing mass a millionth of
+    /// a detuned structure's, the sloshing mode keeps omega_1 and zeta_1 and the structure's
+    /// stays undamped.
+    #[test]
+    fn the_damped_model_reduces_to_the_undamped_one_and_to_the_bare_sloshing_mode() {
+        let (mass, liquid, m1, w1) = (1.0949e-3, 1.293e-4, 6.12e-5, 62.66);
+        let stiffness = (mass + liquid) * w1 * w1;
+        let (lower, upper) = tuned_damper_frequencies(mass, stiffness, liquid, m1, w1);
+        let [(w_lower, z_lower), (w_upper, z_upper)] = tuned_damper_modes((mass, stiffness, 0.0), liquid, m1, w1, 0.0);
+        assert!((w_lower / lower - 1.0).abs() < 1e-9 && (w_upper / upper - 1.0).abs() < 1e-9);
+        assert!(z_lower.abs() < 1e-9 && z_upper.abs() < 1e-9);
+        let [(w_slosh, z_slosh), (_, z_structure)] =
+            tuned_damper_modes((1.0, 4.0 * w1 * w1, 0.0), 1e-6, 1e-6, w1, 0.02);
+        assert!((w_slosh / w1 - 1.0).abs() < 1e-5 && (z_slosh / 0.02 - 1.0).abs() < 1e-4, "{w_slosh} {z_slosh}");
+        assert!(z_structure < 1e-6);
     }
 
     /// A half disc (theta = 90 deg) of radius 1: centroid 4/(3 pi), A = pi/2; a half ball:

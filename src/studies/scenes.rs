@@ -1,7 +1,7 @@
 //! The example scenes under examples/scenes, which the validation tests and studies start from,
 //! read from the source tree at run time (studies run from the repository).
 
-use crate::scene::Scene;
+use crate::scene::{Motion, Scene};
 use std::path::PathBuf;
 
 /// examples/scenes/NAME.toml.
@@ -12,6 +12,16 @@ pub fn path(name: &str) -> PathBuf {
 /// One of the scenes under examples/scenes, by file stem.
 pub fn example_scene(name: &str) -> Scene {
     Scene::from_file(&path(name)).unwrap_or_else(|e| panic!("examples/scenes/{name}.toml: {e}"))
+}
+
+/// The default millimetre tank in free decay from a first-mode tilt of 2 % of L, at L / `along`,
+/// for `periods` periods of its 10 Hz first mode, sampled every millisecond.
+pub fn default_tank_free_decay(along: f64, periods: f64) -> Scene {
+    let mut s = Scene::default();
+    s.numerics.dx = s.tank.length / along;
+    s.motion = Motion::FreeDecay { amplitude: 0.02 * s.tank.length };
+    (s.output.end_time, s.output.interval) = (0.1 * periods, 1e-3);
+    s
 }
 
 #[cfg(test)]

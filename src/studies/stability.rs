@@ -3,7 +3,7 @@
 //! on it) or refused with the reason and the limit named, before any unsound state is output.
 
 use crate::scene::motion;
-use crate::scene::{Motion, Scene, SurfaceTensionModel, WallSlip};
+use crate::scene::{Motion, Scene, SurfaceTensionModel, Switch, WallSlip};
 use crate::solver::frame::to_world;
 use crate::solver::{Solver, SolverError};
 use crate::studies::reference;
@@ -11,15 +11,24 @@ use crate::studies::validation::sample;
 use nalgebra::Vector3;
 
 /// The stability cases' tank, whatever `Scene::default()` is: 7.2 mm long and high, filled to
-/// 3.6 mm (its gravity-only first mode 9.97 Hz), 2D, no-slip walls, no surface tension, one
-/// thread.
+/// 3.6 mm (its gravity-only first mode 9.97 Hz), 2D, no-slip walls resolved by the laminar term
+/// without the Stokes-layer terms (eqs. 76-77, which `stokes_layers` adds), no surface tension,
+/// one thread.
 pub fn gravity_tank(dx: f64) -> Scene {
     let mut scene = Scene { dimension: 2, ..Scene::default() };
     (scene.tank.length, scene.tank.height, scene.fill.height) = (7.2e-3, 7.2e-3, 3.6e-3);
     scene.physics.wall_slip = WallSlip::NoSlip;
+    (scene.physics.side_walls, scene.physics.wall_model) = (Switch::Off, Switch::Off);
     scene.surface_tension.model = SurfaceTensionModel::None;
     scene.numerics.dx = dx;
     scene.numerics.threads = 1;
+    scene
+}
+
+/// The same scene with the 2D side walls' friction (eq. 76, B = `tank.width`) and the wall
+/// model (eq. 77) on, as the default millimetre tank runs them.
+pub fn stokes_layers(mut scene: Scene) -> Scene {
+    (scene.physics.side_walls, scene.physics.wall_model) = (Switch::On, Switch::On);
     scene
 }
 

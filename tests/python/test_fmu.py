@@ -46,6 +46,7 @@ COLUMNS = {
     "work.surface_tension": "work_surface_tension",
     "work.density_diffusion": "work_density_diffusion",
     "work.side_walls": "work_side_walls",
+    "work.wall_model": "work_wall_model",
 }
 OUTPUTS = list(COLUMNS)
 
