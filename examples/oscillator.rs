@@ -333,19 +333,17 @@ fn print_free_decay(structure: &Structure, runs: &[(&str, &Run)], tank: &TankMod
     }
     let sloshing_mass = tank.liquid_mass * reference::sloshing_mass_fraction(1, tank.length, tank.depth);
     let omega_1 = reference::sloshing_frequency(1, tank.length, tank.depth, 9.81, tank.sigma_over_rho);
-    // the walls' Stokes layers lower the sloshing mode by zeta_walls omega_1 (linear viscous theory)
-    let viscous_omega_1 = omega_1 * (1.0 - tank.wall_damping_ratio);
     let modes = reference::tuned_damper_modes(
         (structure.mass, structure.stiffness, structure.linear_damping),
         tank.liquid_mass,
         sloshing_mass,
-        viscous_omega_1,
-        tank.damping_ratio,
+        omega_1,
+        (tank.damping_ratio, tank.wall_damping_ratio),
     );
     let ((f_1, ratio_1), (f_2, ratio_2)) = (damped(modes[0]), damped(modes[1]));
     println!(
         "| 2-DOF equivalent model (f_1 = {:.4} Hz, m_1 = {sloshing_mass:.4e} kg, the theory's zeta_1 = {:.3} %), modes 1 and 2 | {f_1:.5}, {f_2:.5} | {ratio_1:.5}, {ratio_2:.5} |",
-        viscous_omega_1 / (2.0 * PI),
+        omega_1 * (1.0 - tank.wall_damping_ratio) / (2.0 * PI),
         100.0 * tank.damping_ratio,
     );
 }

@@ -152,10 +152,13 @@ fn a_tuned_tank_splits_the_resonance_as_the_two_dof_model() {
     let scene = fmu_tank::scene_of(&parameters(&tank_parameters)).unwrap();
     let resolved = scene.resolve();
     let (zeta_1, zeta_walls) = (resolved.physical_damping_ratio(&scene), resolved.wall_damping_ratio(&scene));
-    // The walls' Stokes layers lower the sloshing mode by zeta_walls omega_1 (linear viscous theory)
-    let viscous_omega_1 = omega_1 * (1.0 - zeta_walls);
-    let damped =
-        reference::tuned_damper_modes((mass, stiffness, 0.0), liquid_mass, sloshing_mass, viscous_omega_1, zeta_1);
+    let damped = reference::tuned_damper_modes(
+        (mass, stiffness, 0.0),
+        liquid_mass,
+        sloshing_mass,
+        omega_1,
+        (zeta_1, zeta_walls),
+    );
     let oscillator = Oscillator::new(Structure::from_damping_ratio(mass, stiffness, 0.0, 0.0), Forcing::None);
     let x0 = 5e-5;
     let run = coupling::run(&oscillator, &mut tank, x0, 0.0, STEP, end_time, Scheme::Explicit)

@@ -171,6 +171,17 @@ pub enum Switch {
     Auto,
 }
 
+impl Switch {
+    /// Whether the term runs: `auto` asks `matters`, the scene's verdict on it.
+    pub fn is_on(self, matters: impl FnOnce() -> bool) -> bool {
+        match self {
+            Switch::Off => false,
+            Switch::On => true,
+            Switch::Auto => matters(),
+        }
+    }
+}
+
 #[derive(Serialize, Deserialize)]
 #[serde(untagged)]
 enum SwitchValue {

@@ -2,7 +2,7 @@
 //! concrete values, in the order each needs the last.
 
 use super::dimensionless::{self, Groups, Scales};
-use super::{Scene, SurfaceTensionModel, Switch, WallSlip};
+use super::{Scene, SurfaceTensionModel, WallSlip};
 use crate::sph::kernel;
 use crate::sph::pairwise_force::Pairwise;
 use crate::sph::stokes_layer::StokesLayer;
@@ -56,11 +56,7 @@ impl Scene {
             (surface_tension == SurfaceTensionModel::Pairwise).then(|| self.pairwise_force(smoothing_length));
         let sound_speed = self.sound_speed(pairwise);
         let groups = Groups::new(&Scales::of(self, sigma_over_rho, sound_speed, smoothing_length));
-        let laminar_on = match self.physics.laminar_viscosity {
-            Switch::Off => false,
-            Switch::On => true,
-            Switch::Auto => groups.viscosity_matters(),
-        };
+        let laminar_on = self.physics.laminar_viscosity.is_on(|| groups.viscosity_matters());
         let laminar_viscosity = laminar_on && self.fluid.viscosity > 0.0;
         let stokes_layer = StokesLayer::new(self.fluid.viscosity, groups.sloshing_frequency);
         let viscous_walls = laminar_viscosity && self.tank.walls && self.physics.wall_slip != WallSlip::FreeSlip;
@@ -83,22 +79,18 @@ impl Scene {
     /// side walls are particles, nor without a viscosity.
     fn side_walls(&self, law: &StokesLayer, viscous_walls: bool) -> Option<f64> {
         let rate = law.between_walls(self.tank.width);
-        let on = match self.physics.side_walls {
-            Switch::Off => false,
-            Switch::On => true,
-            Switch::Auto => viscous_walls && law.damping_ratio(rate) >= dimensionless::NEGLIGIBLE_DAMPING_RATIO,
-        };
+        let on = self
+            .physics
+            .side_walls
+            .is_on(|| viscous_walls && law.damping_ratio(rate) >= dimensionless::NEGLIGIBLE_DAMPING_RATIO);
         (on && self.dimension == 2 && self.fluid.viscosity > 0.0).then_some(rate)
     }
 
     /// `auto`: on with no-slip tank walls and the laminar term where the Stokes layer is thinner
     /// than `WALL_MODEL_BELOW` spacings; never without walls or a viscosity.
     fn wall_model(&self, groups: &Groups, viscous_walls: bool) -> bool {
-        let on = match self.physics.wall_model {
-            Switch::Off => false,
-            Switch::On => true,
-            Switch::Auto => viscous_walls && groups.particles_across_stokes_layer < WALL_MODEL_BELOW,
-        };
+        let on =
+            self.physics.wall_model.is_on(|| viscous_walls && groups.particles_across_stokes_layer < WALL_MODEL_BELOW);
         on && self.tank.walls && self.fluid.viscosity > 0.0
     }
 
@@ -223,6 +215,7 @@ impl Resolved {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene::Switch;
 
     /// `auto` takes CSF in the millimetre tank (Bond 17) and leaves it out at a metre (Bond 1.3e5).
     #[test]

@@ -81,16 +81,9 @@ impl Terms {
         }
     }
 
+    /// In the order of `named`.
     pub fn sum(&self) -> f64 {
-        self.pressure
-            + self.compression
-            + self.artificial_viscosity
-            + self.laminar_viscosity
-            + self.surface_tension
-            + self.tank_motion
-            + self.density_diffusion
-            + self.side_walls
-            + self.wall_model
+        self.named().iter().map(|(_, work)| work).sum()
     }
 }
 

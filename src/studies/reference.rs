@@ -79,7 +79,9 @@ pub fn tuned_damper_frequencies(
 
 /// The two modes (omega_n [rad/s], zeta) of the 2-DOF model of `tuned_damper_frequencies`
 /// with the structure's dashpot `structure_damping` = C1 [N s/m] and the sloshing mass damped
-/// at the ratio `sloshing_damping` of its own mode, c_1 = 2 zeta_1 m_1 omega_1 on y': from the
+/// at the ratio `sloshing_damping` = (zeta_1, zeta_walls) of its own mode: c_1 = 2 zeta_1 m_1
+/// omega_1 on y', and omega_1 lowered by zeta_walls omega_1, the part of zeta_1 from the walls'
+/// Stokes layers, whose shear leads the velocity by 45 degrees (linear viscous theory): from the
 /// eigenvalues lambda = omega_n (-zeta +- i sqrt(1 - zeta^2)) of M q'' + C q' + K q = 0,
 /// q = (x, y), M = [[M + m_liq, m_1], [m_1, m_1]], C = diag(C1, c_1), K = diag(K, k_1). Lower
 /// mode first.
@@ -88,9 +90,9 @@ pub fn tuned_damper_modes(
     liquid_mass: f64,
     sloshing_mass: f64,
     sloshing_frequency: f64,
-    sloshing_damping: f64,
+    (sloshing_damping, wall_damping): (f64, f64),
 ) -> [(f64, f64); 2] {
-    let (m1, w1) = (sloshing_mass, sloshing_frequency);
+    let (m1, w1) = (sloshing_mass, sloshing_frequency * (1.0 - wall_damping));
     let inverse_mass = Matrix2::new(mass + liquid_mass, m1, m1, m1).try_inverse().expect("positive masses");
     let stiffness = Matrix2::new(stiffness, 0.0, 0.0, m1 * w1 * w1);
     let damping = Matrix2::new(structure_damping, 0.0, 0.0, 2.0 * sloshing_damping * m1 * w1);
@@ -190,11 +192,12 @@ mod tests {
         let (mass, liquid, m1, w1) = (1.0949e-3, 1.293e-4, 6.12e-5, 62.66);
         let stiffness = (mass + liquid) * w1 * w1;
         let (lower, upper) = tuned_damper_frequencies(mass, stiffness, liquid, m1, w1);
-        let [(w_lower, z_lower), (w_upper, z_upper)] = tuned_damper_modes((mass, stiffness, 0.0), liquid, m1, w1, 0.0);
+        let [(w_lower, z_lower), (w_upper, z_upper)] =
+            tuned_damper_modes((mass, stiffness, 0.0), liquid, m1, w1, (0.0, 0.0));
         assert!((w_lower / lower - 1.0).abs() < 1e-9 && (w_upper / upper - 1.0).abs() < 1e-9);
         assert!(z_lower.abs() < 1e-9 && z_upper.abs() < 1e-9);
         let [(w_slosh, z_slosh), (_, z_structure)] =
-            tuned_damper_modes((1.0, 4.0 * w1 * w1, 0.0), 1e-6, 1e-6, w1, 0.02);
+            tuned_damper_modes((1.0, 4.0 * w1 * w1, 0.0), 1e-6, 1e-6, w1, (0.02, 0.0));
         assert!((w_slosh / w1 - 1.0).abs() < 1e-5 && (z_slosh / 0.02 - 1.0).abs() < 1e-4, "{w_slosh} {z_slosh}");
         assert!(z_structure < 1e-6);
     }
