@@ -113,94 +113,96 @@
     <!-- 31 --><ScalarVariable name="physics.wall_model" valueReference="29" description="the no-slip walls' Stokes layers as a wall shear on the liquid beside them (formulation eq. 77) instead of resolved by the laminar term: 0 off, 1 on, 2 auto (on where the layer is thinner than one particle spacing)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
-    <!-- 32 --><ScalarVariable name="tank.acceleration.x" valueReference="100" description="tank acceleration along x (tank axes)" causality="input" variability="continuous">
+    <!-- 32 --><ScalarVariable name="numerics.settle" valueReference="32" description="settle the liquid at initialisation so that it starts at rest in hydrostatic equilibrium (formulation eq. 80; one first-mode period under a drag, then the clock starts at 0): 0 off, 1 on, 2 auto (on for a layer in a walled tank under gravity on from the start)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="2"/>
+    </ScalarVariable>
+    <!-- 33 --><ScalarVariable name="tank.acceleration.x" valueReference="100" description="tank acceleration along x (tank axes)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 33 --><ScalarVariable name="tank.acceleration.y" valueReference="101" description="tank acceleration along y (tank axes; no effect in 2D)" causality="input" variability="continuous">
+    <!-- 34 --><ScalarVariable name="tank.acceleration.y" valueReference="101" description="tank acceleration along y (tank axes; no effect in 2D)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 34 --><ScalarVariable name="tank.acceleration.z" valueReference="102" description="tank acceleration along z, up (tank axes)" causality="input" variability="continuous">
+    <!-- 35 --><ScalarVariable name="tank.acceleration.z" valueReference="102" description="tank acceleration along z, up (tank axes)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 35 --><ScalarVariable name="force.x" valueReference="200" description="total force of the liquid on the tank along x" causality="output" variability="continuous" initial="calculated">
+    <!-- 36 --><ScalarVariable name="force.x" valueReference="200" description="total force of the liquid on the tank along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 36 --><ScalarVariable name="force.y" valueReference="201" description="total force of the liquid on the tank along y" causality="output" variability="continuous" initial="calculated">
+    <!-- 37 --><ScalarVariable name="force.y" valueReference="201" description="total force of the liquid on the tank along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 37 --><ScalarVariable name="force.z" valueReference="202" description="total force of the liquid on the tank along z" causality="output" variability="continuous" initial="calculated">
+    <!-- 38 --><ScalarVariable name="force.z" valueReference="202" description="total force of the liquid on the tank along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 38 --><ScalarVariable name="sloshing_force.x" valueReference="203" description="force.x minus that of the liquid frozen rigid, m (g - a)" causality="output" variability="continuous" initial="calculated">
+    <!-- 39 --><ScalarVariable name="sloshing_force.x" valueReference="203" description="force.x minus that of the liquid frozen rigid, m (g - a)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 39 --><ScalarVariable name="sloshing_force.y" valueReference="204" description="force.y minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
+    <!-- 40 --><ScalarVariable name="sloshing_force.y" valueReference="204" description="force.y minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 40 --><ScalarVariable name="sloshing_force.z" valueReference="205" description="force.z minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
+    <!-- 41 --><ScalarVariable name="sloshing_force.z" valueReference="205" description="force.z minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 41 --><ScalarVariable name="moment.x" valueReference="206" description="moment of the liquid's force about the tank origin, x" causality="output" variability="continuous" initial="calculated">
+    <!-- 42 --><ScalarVariable name="moment.x" valueReference="206" description="moment of the liquid's force about the tank origin, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 42 --><ScalarVariable name="moment.y" valueReference="207" description="moment of the liquid's force about the tank origin, y" causality="output" variability="continuous" initial="calculated">
+    <!-- 43 --><ScalarVariable name="moment.y" valueReference="207" description="moment of the liquid's force about the tank origin, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 43 --><ScalarVariable name="moment.z" valueReference="208" description="moment of the liquid's force about the tank origin, z" causality="output" variability="continuous" initial="calculated">
+    <!-- 44 --><ScalarVariable name="moment.z" valueReference="208" description="moment of the liquid's force about the tank origin, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 44 --><ScalarVariable name="kinetic_energy" valueReference="209" description="kinetic energy of the liquid relative to the tank" causality="output" variability="continuous" initial="calculated">
+    <!-- 45 --><ScalarVariable name="kinetic_energy" valueReference="209" description="kinetic energy of the liquid relative to the tank" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 45 --><ScalarVariable name="probe_left.elevation" valueReference="210" description="free-surface elevation above the still level 5 % of the length in from the left wall (x = 0)" causality="output" variability="continuous" initial="calculated">
+    <!-- 46 --><ScalarVariable name="probe_left.elevation" valueReference="210" description="free-surface elevation above the still level 5 % of the length in from the left wall (x = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 46 --><ScalarVariable name="probe_right.elevation" valueReference="211" description="free-surface elevation above the still level 5 % of the length in from the right wall" causality="output" variability="continuous" initial="calculated">
+    <!-- 47 --><ScalarVariable name="probe_right.elevation" valueReference="211" description="free-surface elevation above the still level 5 % of the length in from the right wall" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 47 --><ScalarVariable name="solver.dt" valueReference="212" description="size of the last internal time step" causality="output" variability="continuous" initial="calculated">
+    <!-- 48 --><ScalarVariable name="solver.dt" valueReference="212" description="size of the last internal time step" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 48 --><ScalarVariable name="solver.steps" valueReference="213" description="internal time steps since the start" causality="output" variability="discrete" initial="calculated">
+    <!-- 49 --><ScalarVariable name="solver.steps" valueReference="213" description="internal time steps since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 49 --><ScalarVariable name="energy.internal" valueReference="214" description="internal (compression) energy of the weakly compressible liquid, sum m e(rho)" causality="output" variability="continuous" initial="calculated">
+    <!-- 50 --><ScalarVariable name="energy.internal" valueReference="214" description="internal (compression) energy of the weakly compressible liquid, sum m e(rho)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 50 --><ScalarVariable name="work.pressure" valueReference="215" description="work of the pressure forces on the liquid since the start (liquid and wall neighbours)" causality="output" variability="continuous" initial="calculated">
+    <!-- 51 --><ScalarVariable name="work.pressure" valueReference="215" description="work of the pressure forces on the liquid since the start (liquid and wall neighbours)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 51 --><ScalarVariable name="work.compression" valueReference="216" description="internal energy the continuity equation put into the liquid since the start; with work.pressure it cancels in the liquid, their sum is what the walls and the discretisation exchange" causality="output" variability="continuous" initial="calculated">
+    <!-- 52 --><ScalarVariable name="work.compression" valueReference="216" description="internal energy the continuity equation put into the liquid since the start; with work.pressure it cancels in the liquid, their sum is what the walls and the discretisation exchange" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 52 --><ScalarVariable name="work.artificial_viscosity" valueReference="217" description="work of the artificial viscosity since the start (&lt;= 0: its dissipation)" causality="output" variability="continuous" initial="calculated">
+    <!-- 53 --><ScalarVariable name="work.artificial_viscosity" valueReference="217" description="work of the artificial viscosity since the start (&lt;= 0: its dissipation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 53 --><ScalarVariable name="work.laminar_viscosity" valueReference="218" description="work of the laminar viscosity since the start (&lt;= 0: its dissipation)" causality="output" variability="continuous" initial="calculated">
+    <!-- 54 --><ScalarVariable name="work.laminar_viscosity" valueReference="218" description="work of the laminar viscosity since the start (&lt;= 0: its dissipation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 54 --><ScalarVariable name="work.surface_tension" valueReference="219" description="work of the surface-tension force since the start" causality="output" variability="continuous" initial="calculated">
+    <!-- 55 --><ScalarVariable name="work.surface_tension" valueReference="219" description="work of the surface-tension force since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 55 --><ScalarVariable name="work.tank_motion" valueReference="220" description="work of the tank's motion on the liquid (the inertial force -m a_tank) since the start" causality="output" variability="continuous" initial="calculated">
+    <!-- 56 --><ScalarVariable name="work.tank_motion" valueReference="220" description="work of the tank's motion on the liquid (the inertial force -m a_tank) since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 56 --><ScalarVariable name="work.density_diffusion" valueReference="221" description="internal energy the delta-SPH density diffusion put into the liquid since the start" causality="output" variability="continuous" initial="calculated">
+    <!-- 57 --><ScalarVariable name="work.density_diffusion" valueReference="221" description="internal energy the delta-SPH density diffusion put into the liquid since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 57 --><ScalarVariable name="work.side_walls" valueReference="223" description="work of the 2D slice's front and back walls (physics.side_walls) on the liquid since the start (&lt;= 0 over a period: their dissipation)" causality="output" variability="continuous" initial="calculated">
+    <!-- 58 --><ScalarVariable name="work.side_walls" valueReference="223" description="work of the 2D slice's front and back walls (physics.side_walls) on the liquid since the start (&lt;= 0 over a period: their dissipation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 58 --><ScalarVariable name="work.wall_model" valueReference="224" description="work of the modelled Stokes layers of the tank's walls (physics.wall_model) on the liquid since the start (&lt;= 0 over a period: their dissipation)" causality="output" variability="continuous" initial="calculated">
+    <!-- 59 --><ScalarVariable name="work.wall_model" valueReference="224" description="work of the modelled Stokes layers of the tank's walls (physics.wall_model) on the liquid since the start (&lt;= 0 over a period: their dissipation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 59 --><ScalarVariable name="energy.budget_residual" valueReference="222" description="change of kinetic + potential + internal energy since the start minus the sum of the works: the time integration's share" causality="output" variability="continuous" initial="calculated">
+    <!-- 60 --><ScalarVariable name="energy.budget_residual" valueReference="222" description="change of kinetic + potential + internal energy since the start minus the sum of the works: the time integration's share" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
@@ -225,9 +227,9 @@
       <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
+      <Unknown index="60"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
@@ -252,6 +254,7 @@
       <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
+      <Unknown index="60"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,7 @@
 //! wall force against the momentum balance, the order of the time integration, and results
 //! that do not depend on the thread count.
 
-use slosh::scene::{Motion, Scene};
+use slosh::scene::{Motion, Scene, Switch};
 use slosh::solver::Solver;
 use slosh::solver::frame::to_solver;
 use slosh::studies::scenes::example_scene;
@@ -36,6 +36,10 @@ fn a_tank_left_alone_keeps_zero_momentum_and_does_not_gain_energy() {
     let mut scene = tank();
     scene.motion = Motion::FreeDecay { amplitude: 0.005 };
     scene.output.end_time = 1.0;
+    // From the lattice as built: settled (eq. 80), the release of the hold's force sends an
+    // acoustic wave through the Adami walls, whose exchange of pressure work and compression is
+    // not conservative and reads +4.1e-3 of the wave energy at t = 0.02 s (issue 13).
+    scene.numerics.settle = Switch::Off;
     let samples = sample::<2, _>(&scene, |s| {
         let p = &s.state().particles;
         let momentum_x: f64 = p.fluid().map(|i| p.mass[i] * p.velocity[i][0]).sum();
@@ -89,6 +93,8 @@ fn halving_the_step_quarters_the_error() {
     scene.motion = Motion::FreeDecay { amplitude: 0.005 };
     scene.output.interval = 0.05;
     scene.output.end_time = 0.05;
+    // Every step size from the same state: settling (eq. 80) with each would start each elsewhere.
+    scene.numerics.settle = Switch::Off;
     let end_state = |dt: f64| {
         let mut s = scene.clone();
         s.numerics.fixed_dt = Some(dt);

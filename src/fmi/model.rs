@@ -105,7 +105,7 @@ impl SloshingTank {
     ) -> Result<(), String> {
         let scene = Scene::from_toml_str(scene_toml).map_err(|e| format!("the saved parameters are invalid: {e}"))?;
         if self.values.scene != scene {
-            self.simulation = Some(Simulation::new(&scene, TankKinematics::default()).map_err(|e| e.to_string())?);
+            self.simulation = Some(Simulation::unsettled(&scene).map_err(|e| e.to_string())?);
         }
         let simulation = self.simulation.as_mut().expect("a simulation exists once initialized");
         simulation.restore(snapshot).map_err(|e| e.to_string())?;

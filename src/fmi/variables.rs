@@ -446,6 +446,13 @@ pub static VARIABLES: &[Variable] = &[
         "the no-slip walls' Stokes layers as a wall shear on the liquid beside them (formulation eq. 77) instead of resolved by the laminar term: 0 off, 1 on, 2 auto (on where the layer is thinner than one particle spacing)",
         switch!(scene.physics.wall_model),
     ),
+    enumeration(
+        "numerics.settle",
+        32,
+        3,
+        "settle the liquid at initialisation so that it starts at rest in hydrostatic equilibrium (formulation eq. 80; one first-mode period under a drag, then the clock starts at 0): 0 off, 1 on, 2 auto (on for a layer in a walled tank under gravity on from the start)",
+        switch!(scene.numerics.settle),
+    ),
     input("tank.acceleration.x", 100, "m/s2", "tank acceleration along x (tank axes)", real!(acceleration[0])),
     input(
         "tank.acceleration.y",

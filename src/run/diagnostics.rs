@@ -5,6 +5,8 @@ use crate::scene::Scene;
 use crate::solver::Solver;
 use crate::solver::budget::Terms;
 use crate::solver::frame::{to_solver, to_world};
+use crate::solver::geometry;
+use crate::sph::eos::Tait;
 use crate::sph::kernel::WendlandC2;
 use crate::sph::neighbours::CellGrid;
 use crate::sph::timestep::{Limit, Limits};
@@ -51,6 +53,7 @@ pub struct Observer {
     /// tank.width in 2D, 1 in 3D.
     pub extent_factor: f64,
     pub probes: Vec<[f64; 2]>,
+    /// The still surface the probes measure from, the layer compressed by its weight (eq. 47).
     pub still_level: f64,
     pub tank_height: f64,
 }
@@ -63,7 +66,7 @@ impl Observer {
         Self {
             extent_factor: if scene.dimension == 2 { scene.tank.width } else { 1.0 },
             probes,
-            still_level: scene.fill.height,
+            still_level: geometry::still_level(scene, &Tait::new(scene.fluid.density, scene.resolve().sound_speed)),
             tank_height: scene.tank.height,
         }
     }

@@ -57,13 +57,29 @@ macro_rules! with_solver {
 }
 
 impl Simulation {
-    /// Builds the particles of a validated scene; `kinematics` is the tank motion at t = 0.
+    /// Builds the particles of a validated scene and settles them when the scene says
+    /// (eq. 80); `kinematics` is the tank motion at t = 0.
     pub fn new(scene: &Scene, kinematics: TankKinematics) -> Result<Self, SolverError> {
         let solver = match scene.dimension {
             2 => Dimensioned::Two(Solver::new(scene, kinematics)?),
             _ => Dimensioned::Three(Solver::new(scene, kinematics)?),
         };
         Ok(Self { solver, observer: Observer::new(scene) })
+    }
+
+    /// The same, unsettled: for a state that is restored next.
+    pub fn unsettled(scene: &Scene) -> Result<Self, SolverError> {
+        let kinematics = TankKinematics::default();
+        let solver = match scene.dimension {
+            2 => Dimensioned::Two(Solver::unsettled(scene, kinematics)?),
+            _ => Dimensioned::Three(Solver::unsettled(scene, kinematics)?),
+        };
+        Ok(Self { solver, observer: Observer::new(scene) })
+    }
+
+    /// Steps the settled start took before t = 0.
+    pub fn settling_steps(&self) -> u64 {
+        with_solver!(self, s => s.settling_steps())
     }
 
     pub fn time(&self) -> f64 {

@@ -133,6 +133,10 @@ pub struct Numerics {
     /// A stability limit asking for a step below this fraction of the CFL step at rest,
     /// cfl h / c0, is refused as unstable (a run would otherwise crawl on without end).
     pub min_dt_fraction: f64,
+    /// Settle the liquid before t = 0 (eq. 80), so that it starts at rest in equilibrium.
+    /// `auto`: for a layer across a walled tank under full gravity; never for a dam-break
+    /// column or a droplet, which are not at rest in equilibrium.
+    pub settle: Switch,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -359,6 +363,7 @@ impl Default for Numerics {
             threads: 0,
             max_density_deviation: 0.2,
             min_dt_fraction: 1e-3,
+            settle: Switch::Auto,
         }
     }
 }
@@ -443,5 +448,6 @@ mod tests {
         assert!(rejected("dimension = 4").contains("dimension"));
         assert!(rejected("[tank]\nlenght = 1.0").contains("lenght"));
         assert!(rejected("[motion]\nkind = \"free-decay\"\namplitude = 0.01").contains("motion.amplitude"));
+        assert!(rejected("[fill]\ncolumn_length = 0.005\n[numerics]\nsettle = true").contains("numerics.settle"));
     }
 }

@@ -11,6 +11,17 @@ use crate::sph::stokes_layer::StokesLayer;
 /// particle spacings, sqrt(2 nu / omega_1) / dx; thicker ones the laminar term resolves.
 pub const WALL_MODEL_BELOW: f64 = 1.0;
 
+/// The settled start (eq. 80) lasts this many first-mode periods.
+pub const SETTLING_PERIODS: f64 = 1.0;
+
+/// The settled start (eq. 80): a drag of `drag_rate` over `duration`, before t = 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settling {
+    pub duration: f64,
+    /// 2 omega_1: critical damping for the first mode [1/s].
+    pub drag_rate: f64,
+}
+
 /// What a scene's run uses, every `auto` decided.
 #[derive(Clone, Copy, Debug)]
 pub struct Resolved {
@@ -35,6 +46,8 @@ pub struct Resolved {
     /// Whether the tank's no-slip walls are modelled by their Stokes layers (eq. 77) instead
     /// of resolved by the laminar term's wall pairs.
     pub wall_model: bool,
+    /// How the liquid settles before t = 0, when it does.
+    pub settling: Option<Settling>,
 }
 
 impl Scene {
@@ -71,7 +84,28 @@ impl Scene {
             stokes_layer,
             side_walls: self.side_walls(&stokes_layer, viscous_walls),
             wall_model: self.wall_model(&groups, viscous_walls),
+            settling: self.settling(groups.sloshing_frequency),
         }
+    }
+
+    /// `auto`: for a layer across a walled tank under full gravity from t = 0 (`settles`);
+    /// the drag critically damps the first mode of angular frequency `omega`.
+    fn settling(&self, omega: f64) -> Option<Settling> {
+        self.numerics.settle.is_on(|| self.can_settle()).then(|| Settling {
+            duration: SETTLING_PERIODS * 2.0 * std::f64::consts::PI / omega,
+            drag_rate: 2.0 * omega,
+        })
+    }
+
+    /// Whether the liquid has an equilibrium to settle to: a layer, alone, in a walled tank,
+    /// under gravity that is on from the start.
+    pub fn can_settle(&self) -> bool {
+        self.sloshes()
+            && self.fill.column_length.is_none()
+            && self.fill.droplet.is_none()
+            && self.fluid.gravity_ramp_time == 0.0
+            && self.gravity().norm() > 0.0
+            && self.physics.body_force
     }
 
     /// `auto`: on in 2D with no-slip tank walls and the laminar term where the side walls damp
@@ -137,14 +171,21 @@ impl Scene {
 }
 
 impl Scene {
-    /// The run log's lines on the scene: the dimensionless groups and their verdicts, then the
-    /// first-mode damping that each running term is expected to give.
+    /// The run log's lines on the scene: the dimensionless groups and their verdicts, the
+    /// first-mode damping that each running term is expected to give, and how the run starts.
     pub fn report(&self) -> Vec<String> {
         let resolved = self.resolve();
         let mut lines = resolved.groups.report(self.fluid.viscosity);
         if self.sloshes() {
             lines.push(resolved.damping_report(self));
         }
+        lines.push(match resolved.settling {
+            Some(s) => format!(
+                "settled start (eq. 80): {:.4} s under a drag of {:.1} /s before t = 0, then at rest",
+                s.duration, s.drag_rate
+            ),
+            None => "start as built: the lattice is not settled (numerics.settle)".into(),
+        });
         lines
     }
 

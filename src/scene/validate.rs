@@ -64,6 +64,13 @@ impl Scene {
                 "is for a 2D slice: a 3D tank has its side walls as particles (use \"auto\" or false)",
             ));
         }
+        if self.numerics.settle == Switch::On && !self.can_settle() {
+            return Err(invalid(
+                "numerics.settle",
+                "true",
+                "needs a layer alone in a walled tank under gravity on from t = 0 (no column, droplet or gravity ramp): it has no rest to settle to",
+            ));
+        }
         let o = &self.output;
         self.check("output.end_time", o.end_time)?;
         self.check("output.interval", o.interval)?;

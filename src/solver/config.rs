@@ -2,7 +2,7 @@
 
 use crate::scene::motion::Gravity;
 use crate::scene::{ArtificialViscosity, DensityDiffusion, LaminarOperator, Scene, SurfaceTensionModel, WallSlip};
-use crate::solver::frame::{TankFrame, TankKinematics};
+use crate::solver::frame::{Hold, TankFrame, TankKinematics};
 use crate::solver::geometry;
 use crate::sph::contact_angle::ContactAngle;
 use crate::sph::eos::Tait;
@@ -58,6 +58,8 @@ pub struct Config<const D: usize> {
     /// sigma / rho0 of the surface-tension model that is on, for the capillary step limit.
     pub capillarity: Option<f64>,
     pub reference_point: Vector3<f64>,
+    /// What holds the liquid while it settles (eq. 80); None when it runs free.
+    pub hold: Option<Hold>,
 }
 
 impl<const D: usize> Config<D> {
@@ -100,6 +102,7 @@ impl<const D: usize> Config<D> {
             pairwise: resolved.pairwise,
             capillarity: Some(resolved.sigma_over_rho).filter(|&s| s > 0.0),
             reference_point: Vector3::from(scene.tank.reference_point),
+            hold: None,
         }
     }
 
@@ -112,7 +115,7 @@ impl<const D: usize> Config<D> {
     pub fn frame(&self, kinematics: &TankKinematics, t: f64) -> TankFrame<D> {
         let gravity = if self.body_force { self.gravity.at(t) } else { Vector3::zeros() };
         let kinematics = if self.body_force { *kinematics } else { TankKinematics::default() };
-        TankFrame::new(&gravity, &kinematics)
+        TankFrame::new(&gravity, &kinematics).held(self.hold)
     }
 }
 

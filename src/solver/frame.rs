@@ -40,16 +40,37 @@ pub struct TankKinematics {
     pub acceleration: Vector3<f64>,
 }
 
+/// What holds the liquid while it settles before t = 0 (docs/formulation.md eq. 80): a drag,
+/// and the body force under which the built free surface z = H + eta(x) is level.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hold {
+    /// The drag -rate u [1/s].
+    pub drag_rate: f64,
+    /// eta(x) = amplitude cos(wavenumber x), the free-decay scene's first mode (0 for a level
+    /// surface).
+    pub amplitude: f64,
+    pub wavenumber: f64,
+    /// sigma k^2 / rho0: the surface's capillary pressure sigma k^2 eta, per rho0 eta, that the
+    /// hold balances too [m/s^2].
+    pub capillary_stiffness: f64,
+}
+
 /// Body forces per unit mass seen by the liquid in the tank frame.
 #[derive(Clone, Copy, Debug)]
 pub struct TankFrame<const D: usize> {
     gravity: SVector<f64, D>,
     translation: SVector<f64, D>,
+    hold: Option<Hold>,
 }
 
 impl<const D: usize> TankFrame<D> {
     pub fn new(gravity: &Vector3<f64>, kinematics: &TankKinematics) -> Self {
-        Self { gravity: to_solver(gravity), translation: to_solver(&kinematics.acceleration) }
+        Self { gravity: to_solver(gravity), translation: to_solver(&kinematics.acceleration), hold: None }
+    }
+
+    /// The same frame while the liquid settles, held by `hold`.
+    pub fn held(self, hold: Option<Hold>) -> Self {
+        Self { hold, ..self }
     }
 
     /// Gravity in the solver's axes.
@@ -64,16 +85,52 @@ impl<const D: usize> TankFrame<D> {
         -self.translation
     }
 
-    /// g plus the inertial acceleration at a particle.
+    /// g plus the inertial acceleration at a particle, and while it settles the hold.
     #[inline]
     pub fn body_acceleration(&self, position: &SVector<f64, D>, velocity: &SVector<f64, D>) -> SVector<f64, D> {
-        self.gravity + self.inertial_acceleration(position, velocity)
+        let body = self.gravity + self.inertial_acceleration(position, velocity);
+        match &self.hold {
+            Some(hold) => body + holding_acceleration(hold, &body, position, velocity),
+            None => body,
+        }
     }
+}
+
+/// Eq. 80: the drag, and what makes the built surface an equilibrium: the horizontal body
+/// force cancelled and (|b_z| + sigma k^2 / rho0) grad eta added, so that
+/// p = rho0 |b_z| (H + eta - z) + sigma k^2 eta, hydrostatic under the surface's capillary
+/// pressure, balances it.
+fn holding_acceleration<const D: usize>(
+    hold: &Hold,
+    body: &SVector<f64, D>,
+    position: &SVector<f64, D>,
+    velocity: &SVector<f64, D>,
+) -> SVector<f64, D> {
+    let z = vertical_axis::<D>();
+    let mut held = -body;
+    held[z] = 0.0;
+    let stiffness = body[z].abs() + hold.capillary_stiffness;
+    held[0] -= stiffness * hold.amplitude * hold.wavenumber * (hold.wavenumber * position[0]).sin();
+    held - velocity * hold.drag_rate
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_hold_levels_the_built_surface_and_drags() {
+        let hold = Hold { drag_rate: 2.0, amplitude: 0.01, wavenumber: 3.0, capillary_stiffness: 0.5 };
+        let gravity = Vector3::new(0.5, 0.0, -9.81);
+        let frame = TankFrame::<2>::new(&gravity, &TankKinematics::default()).held(Some(hold));
+        let (x, u) = (SVector::<f64, 2>::new(0.4, 0.1), SVector::<f64, 2>::new(0.1, -0.2));
+        let b = frame.body_acceleration(&x, &u);
+        // the force balance of p = rho g (H + eta(x) - z) + sigma k^2 eta(x):
+        // b = ((g + sigma k^2 / rho) eta'(x), -g), less the drag
+        let eta_slope = -0.01 * 3.0 * (3.0 * 0.4_f64).sin();
+        assert!((b[0] - ((9.81 + 0.5) * eta_slope - 2.0 * 0.1)).abs() < 1e-15);
+        assert!((b[1] - (-9.81 + 2.0 * 0.2)).abs() < 1e-15);
+    }
 
     #[test]
     fn two_d_maps_x_and_z() {

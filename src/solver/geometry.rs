@@ -100,7 +100,31 @@ fn in_droplet<const D: usize>(droplet: &Droplet, p: &SVector<f64, D>) -> bool {
     }
 }
 
-/// Builds the particles of a scene: fluid at rest with hydrostatic density, walls around it.
+/// Eq. 47: the height of liquid at mass coordinate `below` (its height at rho0) in a column
+/// under gravity `g` whose surface is at mass coordinate `surface`, compressed as its weight
+/// says: int_0^below rho0 / rho(rho0 g (surface - s)) ds, by Simpson's rule. Each particle's
+/// volume m / rho is then the cell it fills, as after a gravity ramp.
+fn compressed_height(eos: &Tait, g: f64, surface: f64, below: f64) -> f64 {
+    const INTERVALS: usize = 16;
+    let volume_ratio = |s: f64| eos.rho0 / eos.density(eos.rho0 * g * (surface - s));
+    let step = below / INTERVALS as f64;
+    let weight = |k: usize| match k {
+        0 | INTERVALS => 1.0,
+        k if k % 2 == 1 => 4.0,
+        _ => 2.0,
+    };
+    (0..=INTERVALS).map(|k| weight(k) * volume_ratio(k as f64 * step)).sum::<f64>() * step / 3.0
+}
+
+/// The height of the still free surface, the layer compressed by its weight under full gravity
+/// (eq. 47): below `fill.height` by half the floor's compression, 1/200 of it by the Mach rule.
+pub fn still_level(scene: &Scene, eos: &Tait) -> f64 {
+    let (fill, g) = (scene.fill.height, -scene.fluid.gravity[2]);
+    compressed_height(eos, g.max(0.0), fill, fill)
+}
+
+/// Builds the particles of a scene: fluid at rest with hydrostatic density, compressed by its
+/// weight (eq. 47), walls around it.
 pub fn build<const D: usize>(scene: &Scene, eos: &Tait) -> Particles<D> {
     let step = spacing::<D>(scene);
     let layers = scene.resolve().wall_layers(step.min());
@@ -123,9 +147,10 @@ pub fn build<const D: usize>(scene: &Scene, eos: &Tait) -> Particles<D> {
         } else if p[z] < fill && p[0] < column {
             // Stretch each column to the tilted surface; mass follows the stretched volume.
             let stretch = 1.0 + initial_elevation(scene, p[0]) / fill;
+            let (surface, below) = (fill * stretch, p[z] * stretch);
             let mut q = p;
-            q[z] *= stretch;
-            let pressure = -rho0 * g_vertical * (fill * stretch - q[z]);
+            q[z] = compressed_height(eos, -g_vertical, surface, below);
+            let pressure = -rho0 * g_vertical * (surface - below);
             fluid.push((q, eos.density(pressure), rho0 * cell_volume * stretch));
         } else if scene.fill.droplet.as_ref().is_some_and(|d| in_droplet(d, &p)) {
             fluid.push((p, rho0, rho0 * cell_volume));
@@ -174,5 +199,22 @@ mod tests {
         let depth = -min_x + 0.5 * dx;
         let support = crate::sph::kernel::support_radius(scene.resolve().smoothing_length);
         assert!(depth >= support - 1e-12 && depth < support + dx);
+    }
+
+    /// Tait's liquid compressed by its weight: a column of mass height H stands at
+    /// int_0^H (1 + rho0 g (H - s) / B)^(-1/7) ds, in closed form; c0 by the Mach rule
+    /// (10 sqrt(g H)). Simpson's error bound over 16 intervals, (1/16)^4 max|f''''| H / 180, is
+    /// 2e-12 of the height here.
+    #[test]
+    fn columns_are_compressed_by_their_weight() {
+        let (g, height): (f64, f64) = (9.81, 0.1);
+        let c0 = 10.0 * (g * height).sqrt();
+        let eos = Tait::new(998.0, c0);
+        let b = 998.0 * c0 * c0 / 7.0;
+        let top = |p: f64| (1.0 + p / b).powf(6.0 / 7.0);
+        let exact = b / (998.0 * g) * 7.0 / 6.0 * (top(998.0 * g * height) - top(0.0));
+        let simpson = compressed_height(&eos, g, height, height);
+        assert!((simpson / exact - 1.0).abs() < 1e-11, "{simpson} against {exact}");
+        assert!(simpson < 0.996 * height, "the column shortens by half its floor's compression, 1/100");
     }
 }

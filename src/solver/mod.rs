@@ -17,6 +17,7 @@ pub mod frame;
 pub mod geometry;
 pub mod particles;
 pub mod passes;
+pub mod settling;
 pub mod state;
 pub mod worker_pool;
 
@@ -40,6 +41,8 @@ pub enum SolverError {
     InvalidInput { time: f64, reason: String },
     #[error("cannot start the worker threads: {0}")]
     Threads(String),
+    #[error("the liquid did not settle before t = 0: {0}")]
+    Settling(Box<SolverError>),
     #[error("a {scene}D scene cannot run in a {solver}D solver")]
     Dimension { scene: usize, solver: usize },
 }
@@ -50,11 +53,24 @@ pub struct Solver<const D: usize> {
     trial: State<D>,
     scratch: Scratch<D>,
     pool: WorkerPool,
+    /// Steps the settled start took before t = 0 (eq. 80).
+    settling_steps: u64,
 }
 
 impl<const D: usize> Solver<D> {
-    /// Builds the particles of a validated scene and evaluates the initial accelerations.
+    /// Builds the particles of a validated scene, settles them when the scene says (eq. 80),
+    /// and evaluates the accelerations at t = 0.
     pub fn new(scene: &Scene, kinematics: TankKinematics) -> Result<Self, SolverError> {
+        let mut solver = Self::unsettled(scene, kinematics)?;
+        if let Some(settling) = scene.resolve().settling {
+            solver.settle(scene, &settling, kinematics)?;
+        }
+        Ok(solver)
+    }
+
+    /// Builds the particles as the lattice lays them, unsettled (a state restored next needs
+    /// no settling).
+    pub fn unsettled(scene: &Scene, kinematics: TankKinematics) -> Result<Self, SolverError> {
         if scene.dimension != D {
             return Err(SolverError::Dimension { scene: scene.dimension, solver: D });
         }
@@ -82,9 +98,19 @@ impl<const D: usize> Solver<D> {
             last_limit: Limit::Cfl,
             budget: Budget::default(),
         };
-        let mut solver = Self { config, trial: state.clone(), state, scratch, pool };
+        let mut solver = Self { config, trial: state.clone(), state, scratch, pool, settling_steps: 0 };
         solver.check_kinematics(&kinematics)?;
-        let Self { config, state, scratch, pool, .. } = &mut solver;
+        solver.start(kinematics);
+        Ok(solver)
+    }
+
+    /// Makes the present particles the state at t = 0: evaluates the accelerations, the
+    /// limits and the energy the budget counts from.
+    fn start(&mut self, kinematics: TankKinematics) {
+        let Self { config, state, scratch, pool, .. } = self;
+        state.time = 0.0;
+        state.steps = 0;
+        state.budget = Budget::default();
         pool.install(|| {
             scratch.velocities.clone_from(&state.particles.velocity);
             state.budget.power = evaluate(config, state, scratch, &kinematics, 0.0);
@@ -92,8 +118,12 @@ impl<const D: usize> Solver<D> {
         state.budget.initial_energy = liquid_energy(config, state);
         state.diffusion_previous.clone_from(&state.diffusion);
         state.limits = pool.install(|| limits(config, state));
-        solver.trial = solver.state.clone();
-        Ok(solver)
+        self.trial = self.state.clone();
+    }
+
+    /// Steps the settled start took before t = 0, 0 without one.
+    pub fn settling_steps(&self) -> u64 {
+        self.settling_steps
     }
 
     pub fn config(&self) -> &Config<D> {
@@ -196,7 +226,7 @@ impl<const D: usize> Solver<D> {
     /// One Newmark step of size dt ending at t_new, computed on a copy of the state that
     /// replaces it only when the step is sound.
     fn step(&mut self, dt: f64, t_new: f64, kinematics: &TankKinematics) -> Result<(), SolverError> {
-        let Self { config, state, trial, scratch, pool } = self;
+        let Self { config, state, trial, scratch, pool, .. } = self;
         trial.clone_from(state);
         pool.install(|| {
             drift(config, trial, scratch, dt);

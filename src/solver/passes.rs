@@ -465,13 +465,24 @@ fn stokes_layers<const D: usize>(
     let rate = side + walls;
     let a_w = law.acceleration(&rate, u_i, &rates.acceleration);
     rates.acceleration += a_w;
-    rates.wall_acceleration += a_w;
-    rates.wall_moment += (to_world(x_i) - config.reference_point).cross(&to_world(&(-a_w * m_i)));
+    supplied_by_tank(rates, &config.reference_point, x_i, &a_w, m_i);
     for b in (0..D).filter(|&b| rate[b] > 0.0) {
         let power = u_i[b] * a_w[b] / rate[b];
         rates.power.side_walls += power * side[b];
         rates.power.wall_model += power * walls[b];
     }
+}
+
+/// An acceleration at x that the tank gives the liquid: the loads take it back, at x.
+fn supplied_by_tank<const D: usize>(
+    rates: &mut Rates<D>,
+    reference: &Vector3<f64>,
+    x: &SVector<f64, D>,
+    a: &SVector<f64, D>,
+    m: f64,
+) {
+    rates.wall_acceleration += a;
+    rates.wall_moment += (to_world(x) - reference).cross(&to_world(&(-a * m)));
 }
 
 /// Eq. 16 and the delta-SPH rate of liquid particle i, and what its wall neighbours take.
@@ -575,8 +586,14 @@ fn fluid_rates<const D: usize>(
     rates.acceleration += frame.body_acceleration(&x_i, &u_i);
     rates.power.tank_motion = u_i.dot(&frame.inertial_acceleration(&x_i, &u_i));
     if config.csf.is_some() {
-        rates.acceleration += scratch.csf.acceleration[i];
-        rates.power.surface_tension += u_i.dot(&scratch.csf.acceleration[i]);
+        let a_csf = scratch.csf.acceleration[i];
+        rates.acceleration += a_csf;
+        rates.power.surface_tension += u_i.dot(&a_csf);
+        if config.walls {
+            // The CSF does not sum to zero: its net is the walls' hold on the contact lines (and
+            // the discrete remainder), which only the tank can give a liquid inside it.
+            supplied_by_tank(&mut rates, &reference, &x_i, &a_csf, m_i);
+        }
     }
     if let Some(law) = &config.stokes_layer {
         stokes_layers(config, law, &x_i, &u_i, m_i, &mut rates);

@@ -1,0 +1,44 @@
+//! The settled start (docs/formulation.md eq. 80): before t = 0 the liquid runs under the
+//! scheme's own forces, held by a drag and by the body force under which the built free surface
+//! is level, until the lattice has found the discrete equilibrium; then its velocities are
+//! zeroed and the clock starts. Without it, the lattice as built is out of equilibrium at the
+//! walls and the free surface, and rings at its acoustic period for the first periods of a run.
+
+use super::{Solver, SolverError};
+use crate::scene::resolve::Settling;
+use crate::scene::{Motion, Scene};
+use crate::solver::frame::{Hold, TankKinematics};
+use nalgebra::SVector;
+use std::f64::consts::PI;
+
+impl<const D: usize> Solver<D> {
+    /// Settles the liquid under the tank motion at t = 0, then restarts the clock at rest.
+    pub(super) fn settle(
+        &mut self,
+        scene: &Scene,
+        settling: &Settling,
+        kinematics: TankKinematics,
+    ) -> Result<(), SolverError> {
+        self.config.hold = Some(hold(scene, settling));
+        let settled = self.advance_to(settling.duration, &|_| kinematics);
+        self.config.hold = None;
+        settled.map_err(|e| SolverError::Settling(Box::new(e)))?;
+        self.settling_steps = self.state.steps;
+        let p = &mut self.state.particles;
+        p.velocity[..p.n_fluid].fill(SVector::zeros());
+        self.start(kinematics);
+        Ok(())
+    }
+}
+
+/// The drag, and the free-decay scene's first mode to hold (a level surface otherwise) under
+/// gravity and the surface tension that runs.
+fn hold(scene: &Scene, settling: &Settling) -> Hold {
+    let amplitude = match scene.motion {
+        Motion::FreeDecay { amplitude } => amplitude,
+        _ => 0.0,
+    };
+    let wavenumber = PI / scene.tank.length;
+    let capillary_stiffness = scene.resolve().sigma_over_rho * wavenumber * wavenumber;
+    Hold { drag_rate: settling.drag_rate, amplitude, wavenumber, capillary_stiffness }
+}

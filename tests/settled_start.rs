@@ -1,0 +1,73 @@
+//! Issue 16, item 2: a tank settled before t = 0 (formulation eq. 80) starts at rest in
+//! hydrostatic equilibrium: the bar is the issue's, |F_slosh| <= 1e-4 m g, at t = 0 and as the
+//! level of what follows over the first 50 ms; a free decay starts from its mode, held.
+
+use slosh::run::simulation::{Simulation, TankKinematics};
+use slosh::scene::{Motion, Scene, Switch};
+use slosh::studies::scenes::example_scene;
+
+const BAR: f64 = 1e-4;
+
+/// |F_slosh| / m g at t = 0 and every millisecond of the first 50 ms.
+fn sloshing_force_over_the_start(scene: &Scene) -> Vec<f64> {
+    let mut sim = Simulation::new(scene, TankKinematics::default()).unwrap();
+    let g = scene.gravity().norm();
+    (0..=50)
+        .map(|k| {
+            sim.advance_to(k as f64 * 1e-3, &|_| TankKinematics::default()).unwrap();
+            let d = sim.diagnostics();
+            d.sloshing_force.norm() / (d.fluid_mass * g)
+        })
+        .collect()
+}
+
+fn rms(v: &[f64]) -> f64 {
+    (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt()
+}
+
+/// The FMU's default tank (CSF on) at its default spacing, L/40.
+#[test]
+fn the_default_tank_starts_in_equilibrium() {
+    let mut scene = Scene::default();
+    let settled = sloshing_force_over_the_start(&scene);
+    scene.numerics.settle = Switch::Off;
+    let as_built = sloshing_force_over_the_start(&scene);
+    let (max, rms_settled) = (settled[1..].iter().cloned().fold(0.0, f64::max), rms(&settled[1..]));
+    eprintln!(
+        "|F_slosh| / m g: settled {:.2e} at t = 0, rms {rms_settled:.2e} and max {max:.2e} over 50 ms; as built {:.2e} at t = 0, rms {:.2e}",
+        settled[0],
+        as_built[0],
+        rms(&as_built[1..])
+    );
+    assert!(settled[0] <= BAR);
+    assert!(rms_settled <= BAR);
+    // The bar tells the two starts apart: the lattice as built rings far above it.
+    assert!(rms(&as_built[1..]) > 10.0 * BAR);
+}
+
+/// The liquid's centre of mass, from the tank's middle along x [m].
+fn centre_of_mass_shift(scene: &Scene) -> (f64, u64) {
+    let sim = Simulation::new(scene, TankKinematics::default()).unwrap();
+    let p = &sim.solver::<2>().unwrap().state().particles;
+    let mass: f64 = p.fluid().map(|i| p.mass[i]).sum();
+    let x = p.fluid().map(|i| p.mass[i] * p.position[i][0]).sum::<f64>() / mass;
+    (x - 0.5 * scene.tank.length, sim.settling_steps())
+}
+
+/// A free decay starts from the mode it was built with: the hold of eq. 80 keeps the surface
+/// at eta = A cos(pi x / L) while the lattice settles. The measure is the centre of mass, which
+/// the mode shifts by -2 A L / (pi^2 H) (linear theory: int x eta dx / (L H)); the metre tank of
+/// examples/scenes/free_decay.toml (no surface tension).
+#[test]
+fn a_free_decay_starts_from_its_mode() {
+    let mut scene = example_scene("free_decay");
+    let Motion::FreeDecay { amplitude } = scene.motion else { panic!("free_decay.toml is a free decay") };
+    let mode = -2.0 * amplitude * scene.tank.length / (std::f64::consts::PI.powi(2) * scene.fill.height);
+    let (settled, steps) = centre_of_mass_shift(&scene);
+    scene.numerics.settle = Switch::Off;
+    let (as_built, _) = centre_of_mass_shift(&scene);
+    eprintln!("centre of mass shift: settled {settled:.4e} m, as built {as_built:.4e} m, linear theory {mode:.4e} m");
+    assert!(steps > 0, "the free decay settles");
+    assert!((as_built / mode - 1.0).abs() < 0.005);
+    assert!((settled / mode - 1.0).abs() < 0.02);
+}
