@@ -12,6 +12,15 @@ fn tank() -> Scene {
     gravity_tank(4e-4)
 }
 
+/// The scene started from the lattice as built. Settled (eq. 80), the tank at rest makes up
+/// only its slow creep, which the run at the noise floor crosses by round-off, and a free
+/// decay's release sends an acoustic wave through the walls' non-conservative exchange at once;
+/// from the lattice as built both share the floor's start-up transient (issue 16 notes).
+fn as_built(mut scene: Scene) -> Scene {
+    scene.numerics.settle = slosh::scene::Switch::Off;
+    scene
+}
+
 /// A tank acceleration no liquid can follow (a diverging explicit coupling feeds one) makes the
 /// stability limits after the step ask for less than numerics.min_dt_fraction of the CFL step:
 /// the solver refuses that step, says which limit, and keeps the state before it.
@@ -77,7 +86,7 @@ fn bounded_or_refused(name: &str, scene: &Scene) -> Outcome {
 
 #[test]
 fn amplitude_extremes_end_bounded_or_refused() {
-    let noise_floor = bounded_or_refused("A = 1e-6 L at 0.8 f1", &surge(tank(), 1e-6, 0.8, 5.0));
+    let noise_floor = bounded_or_refused("A = 1e-6 L at 0.8 f1", &surge(as_built(tank()), 1e-6, 0.8, 5.0));
     assert!(matches!(noise_floor, Outcome::Bounded(_)), "the smallest motion is refused");
     bounded_or_refused("A = 0.1 L at f1 (roof impact)", &surge(tank(), 0.1, 1.0, 5.0));
 }
@@ -129,7 +138,7 @@ fn viscosity_and_sound_speed_extremes_end_bounded_or_refused() {
 #[test]
 fn communication_step_extremes_end_bounded() {
     let free_decay = |interval: f64, end_time: f64| {
-        let mut scene = tank();
+        let mut scene = as_built(tank());
         scene.motion = Motion::FreeDecay { amplitude: 0.05 * scene.fill.height };
         scene.output.interval = interval;
         scene.output.end_time = end_time;

@@ -13,7 +13,7 @@ use nalgebra::Vector3;
 /// The stability cases' tank, whatever `Scene::default()` is: 7.2 mm long and high, filled to
 /// 3.6 mm (its gravity-only first mode 9.97 Hz), 2D, no-slip walls resolved by the laminar term
 /// without the Stokes-layer terms (eqs. 76-77, which `stokes_layers` adds), no surface tension,
-/// one thread, started from the lattice as built.
+/// one thread.
 pub fn gravity_tank(dx: f64) -> Scene {
     let mut scene = Scene { dimension: 2, ..Scene::default() };
     (scene.tank.length, scene.tank.height, scene.fill.height) = (7.2e-3, 7.2e-3, 3.6e-3);
@@ -22,10 +22,6 @@ pub fn gravity_tank(dx: f64) -> Scene {
     scene.surface_tension.model = SurfaceTensionModel::None;
     scene.numerics.dx = dx;
     scene.numerics.threads = 1;
-    // From the lattice as built, as docs/stability.md reports: the energy floor is what the tank
-    // at rest makes up, and settled (eq. 80) that is only the slow creep, which a run at the noise
-    // floor crosses by round-off and a free decay's release crosses at once (issue 16 notes).
-    scene.numerics.settle = Switch::Off;
     scene
 }
 
