@@ -124,7 +124,7 @@ fn surge(label: String, mut scene: Scene) -> Row {
     scene.output.interval = period / 100.0;
     let (rows, wall_time) = timed_run(&scene);
     let t: Vec<f64> = rows.iter().map(|d| d.time).collect();
-    let force: Vec<f64> = rows.iter().map(|d| d.force.x).collect();
+    let force: Vec<f64> = rows.iter().map(|d| d.instant.force.x).collect();
     let measured = analysis::amplitude_at(&t, &force, omega, period).unwrap_or(f64::NAN);
     let (expected, _) = reference::surge_force_amplitude(
         scene.tank.length,

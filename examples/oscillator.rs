@@ -98,6 +98,10 @@ struct Options {
     x0: f64,
     #[arg(long, default_value = "out/oscillator")]
     out: PathBuf,
+    /// the FMU output that drives the structure: force.x, the mean over the communication
+    /// step, or force_instant.x, the force at the communication point
+    #[arg(long, default_value = fmu_tank::INTERFACE_FORCE)]
+    interface_force: String,
     /// stepped-sine sweep F_START:F_END:COUNT [Hz], with a harmonic --forcing
     #[arg(long, value_parser = parse_sweep)]
     sweep: Option<(f64, f64, usize)>,
@@ -304,6 +308,24 @@ fn run_sweep(options: &Options, (start, end, count): (f64, f64, usize)) -> Resul
 /// the walls' frequency drop): omega_d = omega_n sqrt(1 - zeta^2), and the fitted ratio
 /// lambda / omega_d = zeta / sqrt(1 - zeta^2). With `two_modes`, the coupled run's two modes
 /// by the matrix pencil method.
+/// Where docs/coupling.md splits the force's spectrum: the sloshing modes lie below, the
+/// liquid's acoustic ringing (about c0 / L = 200 Hz in the default tank) above.
+const ACOUSTIC_SPLIT_HZ: f64 = 40.0;
+
+/// The rms of the recorded forces (the step's mean and the instant's) below and above
+/// `ACOUSTIC_SPLIT_HZ`, over the samples after t = 0.
+fn print_force_bands(run: &Run, output_names: &[String], step: f64) {
+    for name in ["force.x", "force_instant.x"] {
+        let Some(k) = output_names.iter().position(|n| n == name) else { continue };
+        let force: Vec<f64> = run.samples.iter().skip(1).map(|s| s.outputs[k]).collect();
+        if force.len() < 2 {
+            continue;
+        }
+        let (below, above) = analysis::band_rms(&force, step, ACOUSTIC_SPLIT_HZ);
+        println!("{name}: rms {:.4} mN below {ACOUSTIC_SPLIT_HZ} Hz, {:.4} mN above", 1e3 * below, 1e3 * above);
+    }
+}
+
 fn print_free_decay(structure: &Structure, runs: &[(&str, &Run)], tank: &TankModel, two_modes: Option<&Run>) {
     let damped = |(omega, zeta): (f64, f64)| {
         let root = (1.0 - zeta * zeta).sqrt();
@@ -404,7 +426,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let oscillator = Oscillator::new(options.structure(), options.forcing());
     let scheme = options.scheme();
-    let mut tank = FmuTank::load(&options.fmu, &options.parameters, options.end_time)?;
+    let mut tank = FmuTank::load(&options.fmu, &options.parameters, options.end_time)?
+        .with_interface_force(&options.interface_force)?;
     let output_names = coupling::CoupledTank::output_names(&tank);
     let model = TankModel::of(&mut tank, &options.parameters)?;
     println!("liquid mass {:e} kg, m_liq / M = {:e}", model.liquid_mass, model.liquid_mass / oscillator.structure.mass);
@@ -445,6 +468,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     plot_run(&options.out.join("coupled.png"), &title, &coupled, Some(&bare))?;
     println!("wrote {} and {}", options.out.join("coupled.csv").display(), options.out.join("coupled.png").display());
+    print_force_bands(&coupled, &output_names, options.step);
     if matches!(oscillator.forcing, Forcing::None) && options.x0 != 0.0 {
         print_free_decay(
             &oscillator.structure,

@@ -31,7 +31,7 @@ fn watch(scene: &Scene) -> Start {
         .map(|k| {
             sim.advance_to(k as f64 * 1e-3, &|_| TankKinematics::default()).expect("the tank at rest runs");
             let d = sim.diagnostics();
-            (d.sloshing_force.norm() / (d.fluid_mass * g), d.max_velocity / (g * scene.fill.height).sqrt())
+            (d.instant.sloshing_force.norm() / (d.fluid_mass * g), d.max_velocity / (g * scene.fill.height).sqrt())
         })
         .collect();
     let after = &samples[1..];

@@ -125,16 +125,16 @@
     <!-- 35 --><ScalarVariable name="tank.acceleration.z" valueReference="102" description="tank acceleration along z, up (tank axes)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 36 --><ScalarVariable name="force.x" valueReference="200" description="total force of the liquid on the tank along x" causality="output" variability="continuous" initial="calculated">
+    <!-- 36 --><ScalarVariable name="force.x" valueReference="200" description="total force of the liquid on the tank along x, mean over the last communication step (its impulse / the step)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 37 --><ScalarVariable name="force.y" valueReference="201" description="total force of the liquid on the tank along y" causality="output" variability="continuous" initial="calculated">
+    <!-- 37 --><ScalarVariable name="force.y" valueReference="201" description="total force of the liquid on the tank along y, mean over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 38 --><ScalarVariable name="force.z" valueReference="202" description="total force of the liquid on the tank along z" causality="output" variability="continuous" initial="calculated">
+    <!-- 38 --><ScalarVariable name="force.z" valueReference="202" description="total force of the liquid on the tank along z, mean over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 39 --><ScalarVariable name="sloshing_force.x" valueReference="203" description="force.x minus that of the liquid frozen rigid, m (g - a)" causality="output" variability="continuous" initial="calculated">
+    <!-- 39 --><ScalarVariable name="sloshing_force.x" valueReference="203" description="force.x minus that of the liquid frozen rigid, m (g - a), mean over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 40 --><ScalarVariable name="sloshing_force.y" valueReference="204" description="force.y minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
@@ -143,7 +143,7 @@
     <!-- 41 --><ScalarVariable name="sloshing_force.z" valueReference="205" description="force.z minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 42 --><ScalarVariable name="moment.x" valueReference="206" description="moment of the liquid's force about the tank origin, x" causality="output" variability="continuous" initial="calculated">
+    <!-- 42 --><ScalarVariable name="moment.x" valueReference="206" description="moment of the liquid's force about the tank origin, x, mean over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 43 --><ScalarVariable name="moment.y" valueReference="207" description="moment of the liquid's force about the tank origin, y" causality="output" variability="continuous" initial="calculated">
@@ -200,6 +200,33 @@
     <!-- 60 --><ScalarVariable name="energy.budget_residual" valueReference="222" description="change of kinetic + potential + internal energy since the start minus the sum of the works: the time integration's share" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
+    <!-- 61 --><ScalarVariable name="force_instant.x" valueReference="225" description="force.x at the communication point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 62 --><ScalarVariable name="force_instant.y" valueReference="226" description="force.y at the communication point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 63 --><ScalarVariable name="force_instant.z" valueReference="227" description="force.z at the communication point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 64 --><ScalarVariable name="sloshing_force_instant.x" valueReference="228" description="sloshing_force.x at the communication point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 65 --><ScalarVariable name="sloshing_force_instant.y" valueReference="229" description="sloshing_force.y at the communication point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 66 --><ScalarVariable name="sloshing_force_instant.z" valueReference="230" description="sloshing_force.z at the communication point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 67 --><ScalarVariable name="moment_instant.x" valueReference="231" description="moment.x at the communication point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 68 --><ScalarVariable name="moment_instant.y" valueReference="232" description="moment.y at the communication point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 69 --><ScalarVariable name="moment_instant.z" valueReference="233" description="moment.z at the communication point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -228,6 +255,15 @@
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="36"/>
@@ -255,6 +291,15 @@
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

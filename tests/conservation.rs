@@ -2,9 +2,10 @@
 //! wall force against the momentum balance, the order of the time integration, and results
 //! that do not depend on the thread count.
 
+use slosh::run::simulation::Simulation;
 use slosh::scene::{Motion, Scene, Switch};
 use slosh::solver::Solver;
-use slosh::solver::frame::to_solver;
+use slosh::solver::frame::{to_solver, to_world};
 use slosh::studies::scenes::example_scene;
 use slosh::studies::validation::sample;
 
@@ -85,6 +86,35 @@ fn wall_force_equals_the_momentum_balance() {
     for (error, scale) in checks {
         assert!(error <= 1e-10 * scale, "wall force differs from sum m (g - a_abs) by {error} of {scale}");
     }
+}
+
+/// Eq. 81: over each output interval the mean sloshing force times the interval is the momentum
+/// the liquid gave up, -Delta P, to round-off (Newton's second law across the coupling); the
+/// force at the interval's end, held over it as a master would hold it, is not.
+#[test]
+fn mean_sloshing_force_is_the_momentum_the_liquid_gave_up() {
+    let mut scene = tank();
+    scene.motion = Motion::Harmonic { amplitude: 0.01, frequency: 1.5, direction: [1.0, 0.0, 0.3], ramp_time: 0.2 };
+    scene.output.end_time = 0.4;
+    let kinematics = slosh::run::standalone::prescribed(&scene);
+    let mut simulation = Simulation::new(&scene, kinematics(0.0)).unwrap();
+    let momentum = |simulation: &Simulation| {
+        let p = &simulation.solver::<2>().unwrap().state().particles;
+        to_world(&p.fluid().map(|i| p.velocity[i] * p.mass[i]).sum::<nalgebra::Vector2<f64>>()) * scene.tank.width
+    };
+    let (mut worst_mean, mut worst_instant) = (0.0_f64, 0.0_f64);
+    for t in slosh::run::standalone::output_times(&scene).into_iter().skip(1) {
+        let (p0, t0) = (momentum(&simulation), simulation.time());
+        simulation.advance_to(t, &kinematics).unwrap();
+        let given_up = momentum(&simulation) - p0;
+        let d = simulation.diagnostics();
+        let scale = d.fluid_mass * G * (t - t0);
+        worst_mean = worst_mean.max((d.mean.sloshing_force * (t - t0) + given_up).norm() / scale);
+        worst_instant = worst_instant.max((d.instant.sloshing_force * (t - t0) + given_up).norm() / scale);
+    }
+    eprintln!("|F_mean T + Delta P| <= {worst_mean:.2e} m g T; held instant force: {worst_instant:.2e} m g T");
+    assert!(worst_mean < 1e-12, "{worst_mean}");
+    assert!(worst_instant > 1e-4, "the instant force should not balance the momentum: {worst_instant}");
 }
 
 #[test]

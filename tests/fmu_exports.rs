@@ -389,9 +389,9 @@ fn input_derivatives_ramp_the_input_over_one_step_only() {
     let at = |a: f64| TankKinematics { acceleration: nalgebra::Vector3::new(a, 0.0, 0.0) };
     let mut simulation = Simulation::new(&scene, at(a0)).unwrap();
     simulation.advance_to(1e-3, &|t| at(a0 + rate * t)).unwrap();
-    assert_eq!(ramped[0], simulation.diagnostics().force.x);
+    assert_eq!(ramped[0], simulation.diagnostics().mean.force.x);
     simulation.advance_to(2e-3, &|_| at(a0)).unwrap();
-    assert_eq!(held[0], simulation.diagnostics().force.x, "the derivative is cleared after its step");
+    assert_eq!(held[0], simulation.diagnostics().mean.force.x, "the derivative is cleared after its step");
 }
 
 #[test]

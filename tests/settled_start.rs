@@ -16,7 +16,7 @@ fn sloshing_force_over_the_start(scene: &Scene) -> Vec<f64> {
         .map(|k| {
             sim.advance_to(k as f64 * 1e-3, &|_| TankKinematics::default()).unwrap();
             let d = sim.diagnostics();
-            d.sloshing_force.norm() / (d.fluid_mass * g)
+            d.instant.sloshing_force.norm() / (d.fluid_mass * g)
         })
         .collect()
 }

@@ -102,9 +102,50 @@ pub fn damped_modes(v: &[f64], dt: f64, count: usize) -> Option<Vec<(f64, f64)>>
     (modes.len() == count).then_some(modes)
 }
 
+/// The rms of a signal sampled every `dt` below and above `split` Hz, its mean removed: the
+/// one-sided power spectrum of the Hann-windowed samples, summed by Parseval's theorem on each
+/// side and divided by the window's mean square. A direct DFT: the signals are a few thousand
+/// samples (milliseconds at O(N^2)), which spares the FMU's build an FFT crate.
+pub fn band_rms(v: &[f64], dt: f64, split: f64) -> (f64, f64) {
+    let n = v.len();
+    let mean = v.iter().sum::<f64>() / n as f64;
+    let window: Vec<f64> = (0..n).map(|j| (std::f64::consts::PI * j as f64 / n as f64).sin().powi(2)).collect();
+    let windowed: Vec<f64> = v.iter().zip(&window).map(|(x, w)| (x - mean) * w).collect();
+    let window_power: f64 = window.iter().map(|w| w * w).sum();
+    let (mut below, mut above) = (0.0, 0.0);
+    for k in 1..=n / 2 {
+        let phase = -2.0 * std::f64::consts::PI * k as f64 / n as f64;
+        let (re, im) = windowed.iter().enumerate().fold((0.0, 0.0), |(re, im), (j, x)| {
+            let (sin, cos) = (phase * j as f64).sin_cos();
+            (re + x * cos, im + x * sin)
+        });
+        // bins k and n - k carry the same power, save the Nyquist bin of an even n
+        let copies = if 2 * k == n { 1.0 } else { 2.0 };
+        let power = copies * (re * re + im * im) / (n as f64 * window_power);
+        if k as f64 / (n as f64 * dt) > split { above += power } else { below += power }
+    }
+    (below.sqrt(), above.sqrt())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Two tones, one either side of the split, at amplitudes whose rms is a / sqrt(2).
+    #[test]
+    fn band_rms_splits_two_tones() {
+        let dt = 1e-3;
+        let v: Vec<f64> = (0..1000)
+            .map(|j| {
+                let t = j as f64 * dt;
+                0.3 + 2.0 * (2.0 * std::f64::consts::PI * 10.2 * t).sin()
+                    + 0.5 * (2.0 * std::f64::consts::PI * 187.0 * t).cos()
+            })
+            .collect();
+        let (below, above) = band_rms(&v, dt, 40.0);
+        assert!((below / (2.0 / 2f64.sqrt()) - 1.0).abs() < 2e-3, "{below}");
+        assert!((above / (0.5 / 2f64.sqrt()) - 1.0).abs() < 2e-3, "{above}");
+    }
 
     #[test]
     fn recovers_a_damped_sinusoid() {

@@ -15,8 +15,19 @@ use std::path::Path;
 pub const INSTANCE_NAME: &str = "tank";
 
 /// The FMU outputs recorded beside the structure's state.
-pub const RECORDED_OUTPUTS: [&str; 6] =
-    ["force.x", "sloshing_force.x", "kinetic_energy", "probe_left.elevation", "probe_right.elevation", "solver.dt"];
+pub const RECORDED_OUTPUTS: [&str; 7] = [
+    "force.x",
+    "force_instant.x",
+    "sloshing_force.x",
+    "kinetic_energy",
+    "probe_left.elevation",
+    "probe_right.elevation",
+    "solver.dt",
+];
+
+/// The output that drives the structure: the force's mean over the communication step, the
+/// impulse the liquid gave the tank over it divided by the step (docs/coupling.md).
+pub const INTERFACE_FORCE: &str = "force.x";
 
 pub struct FmuTank {
     instance: InstanceCS,
@@ -64,12 +75,19 @@ impl FmuTank {
         let vr = |name: &str| value_reference(&import, name);
         Ok(Self {
             acceleration: vr("tank.acceleration.x")?,
-            force: vr("force.x")?,
+            force: vr(INTERFACE_FORCE)?,
             outputs: RECORDED_OUTPUTS.iter().map(|name| vr(name)).collect::<Result<_, _>>()?,
             saved: None,
             instance,
             import,
         })
+    }
+
+    /// Drives the structure with another Real output than `INTERFACE_FORCE` (e.g.
+    /// `force_instant.x`, the force at the communication point, to compare).
+    pub fn with_interface_force(mut self, name: &str) -> Result<Self, CouplingError> {
+        self.force = value_reference(&self.import, name)?;
+        Ok(self)
     }
 
     /// The present value of a Real variable, by name.

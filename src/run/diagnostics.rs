@@ -4,25 +4,37 @@
 use crate::scene::Scene;
 use crate::solver::Solver;
 use crate::solver::budget::Terms;
-use crate::solver::frame::{to_solver, to_world};
+use crate::solver::frame::to_solver;
 use crate::solver::geometry;
+use crate::solver::state::Loads;
 use crate::sph::eos::Tait;
 use crate::sph::kernel::WendlandC2;
 use crate::sph::neighbours::CellGrid;
 use crate::sph::timestep::{Limit, Limits};
 use nalgebra::{SVector, Vector3};
 
-/// One output row. Forces and moments act on the tank, world axes; in 2D every extensive
-/// quantity is per unit width times `tank.width`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Diagnostics {
-    pub time: f64,
+/// The liquid's loads on the tank, world axes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TankLoads {
     /// Total force of the liquid on the tank [N].
     pub force: Vector3<f64>,
     /// Total force minus that of the same liquid frozen rigid, m_liquid (g - a_tank) [N].
     pub sloshing_force: Vector3<f64>,
     /// Moment of the liquid's force about `tank.reference_point` [N m].
     pub moment: Vector3<f64>,
+}
+
+/// One output row. Forces and moments act on the tank, world axes; in 2D every extensive
+/// quantity is per unit width times `tank.width`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Diagnostics {
+    pub time: f64,
+    /// The loads at this instant.
+    pub instant: TankLoads,
+    /// The loads' mean over the last advance (a communication step, an output interval): the
+    /// impulse the liquid gave the tank over it, divided by its length (eq. 81); at t = 0 the
+    /// instant's.
+    pub mean: TankLoads,
     pub fluid_mass: f64,
     /// Kinetic energy of the liquid relative to the tank [J].
     pub kinetic_energy: f64,
@@ -84,15 +96,17 @@ impl Observer {
         let rho0 = config.eos.rho0;
         let max_dev = fluid.clone().map(|i| (p.density[i] / rho0 - 1.0).abs()).fold(0.0, f64::max);
         let max_velocity = fluid.clone().map(|i| p.velocity[i].norm()).fold(0.0, f64::max);
-        let rigid = to_world(
-            &(to_solver::<D>(&config.gravity.at(state.time)) - to_solver::<D>(&state.kinematics.acceleration)),
-        ) * mass;
-        let force = state.loads.force * s;
+        let instant = (state.loads, config.rigid_acceleration(&state.kinematics, state.time));
+        let mean = state.impulse.mean(state.time, instant);
+        let tank_loads = |(loads, rigid): (Loads, Vector3<f64>)| TankLoads {
+            force: loads.force * s,
+            sloshing_force: (loads.force - rigid * mass) * s,
+            moment: loads.moment * s,
+        };
         Diagnostics {
             time: state.time,
-            force,
-            sloshing_force: force - rigid * s,
-            moment: state.loads.moment * s,
+            instant: tank_loads(instant),
+            mean: tank_loads(mean),
             fluid_mass: mass * s,
             kinetic_energy: kinetic * s,
             potential_energy: potential * s,

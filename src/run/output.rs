@@ -11,7 +11,7 @@ use vtkio::model::{Attribute, Attributes, ByteOrder, DataArray, DataSet, PolyDat
 /// Column names of timeseries.csv, in order (documented in the README).
 pub fn csv_header(probes: usize) -> String {
     let mut cols: Vec<String> = ["time"].iter().map(|s| s.to_string()).collect();
-    for name in ["force", "sloshing_force", "moment"] {
+    for name in ["force", "sloshing_force", "moment", "force_instant", "sloshing_force_instant", "moment_instant"] {
         cols.extend(["x", "y", "z"].iter().map(|a| format!("{name}_{a}")));
     }
     cols.extend(["fluid_mass", "kinetic_energy", "potential_energy"].iter().map(|s| s.to_string()));
@@ -40,7 +40,8 @@ pub fn csv_header(probes: usize) -> String {
 
 pub fn csv_row(d: &Diagnostics) -> String {
     let mut cols: Vec<String> = vec![format!("{:e}", d.time)];
-    for v in [&d.force, &d.sloshing_force, &d.moment] {
+    let (mean, instant) = (&d.mean, &d.instant);
+    for v in [mean.force, mean.sloshing_force, mean.moment, instant.force, instant.sloshing_force, instant.moment] {
         cols.extend(v.iter().map(|c| format!("{c:e}")));
     }
     cols.extend([d.fluid_mass, d.kinetic_energy, d.potential_energy].iter().map(|c| format!("{c:e}")));

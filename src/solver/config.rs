@@ -2,7 +2,7 @@
 
 use crate::scene::motion::Gravity;
 use crate::scene::{ArtificialViscosity, DensityDiffusion, LaminarOperator, Scene, SurfaceTensionModel, WallSlip};
-use crate::solver::frame::{Hold, TankFrame, TankKinematics};
+use crate::solver::frame::{Hold, TankFrame, TankKinematics, to_solver, to_world};
 use crate::solver::geometry;
 use crate::sph::contact_angle::ContactAngle;
 use crate::sph::eos::Tait;
@@ -109,6 +109,12 @@ impl<const D: usize> Config<D> {
     /// Whether a pass needs the renormalised gradients (eqs. 20-21, 78).
     pub fn renormalises(&self) -> bool {
         self.density_diffusion == DensityDiffusion::Renormalised || self.reconstructed_viscosity
+    }
+
+    /// g - a_tank at time t, world axes: the acceleration under which the same liquid frozen
+    /// rigid would press on the tank (the rigid part of the sloshing force).
+    pub fn rigid_acceleration(&self, kinematics: &TankKinematics, t: f64) -> Vector3<f64> {
+        to_world(&(to_solver::<D>(&self.gravity.at(t)) - to_solver::<D>(&kinematics.acceleration)))
     }
 
     /// The body forces of the tank frame at time t (none with `physics.body_force` off).

@@ -30,7 +30,7 @@ use frame::TankKinematics;
 use nalgebra::SVector;
 use passes::{Scratch, bytes, cell_grid, correct, drift, evaluate, limits};
 use rayon::prelude::*;
-use state::{Loads, State};
+use state::{Impulse, Loads, State};
 use worker_pool::WorkerPool;
 
 #[derive(Debug, thiserror::Error)]
@@ -88,6 +88,7 @@ impl<const D: usize> Solver<D> {
             diffusion_previous: vec![0.0; nf],
             kinematics,
             loads: Loads::default(),
+            impulse: Impulse::default(),
             limits: Limits {
                 cfl: f64::INFINITY,
                 force: f64::INFINITY,
@@ -111,6 +112,7 @@ impl<const D: usize> Solver<D> {
         state.time = 0.0;
         state.steps = 0;
         state.budget = Budget::default();
+        state.impulse = Impulse::opening_at(0.0);
         pool.install(|| {
             scratch.velocities.clone_from(&state.particles.velocity);
             state.budget.power = evaluate(config, state, scratch, &kinematics, 0.0);
@@ -197,16 +199,18 @@ impl<const D: usize> Solver<D> {
         }
     }
 
-    /// Sub-cycles to exactly `t_end`, with the tank motion given as a function of time. On an
-    /// unstable step the state before that step is kept and the error says why.
+    /// Sub-cycles to exactly `t_end`, with the tank motion given as a function of time; the
+    /// mean loads average over this advance from its first step on. On an unstable step the
+    /// state before that step is kept and the error says why.
     pub fn advance_to(&mut self, t_end: f64, kinematics: &dyn Fn(f64) -> TankKinematics) -> Result<(), SolverError> {
+        let window = self.state.time;
         while self.state.time < t_end {
             let (stable, limit) = self.stable_dt();
             let (dt, lands) = timestep::landing_step(self.state.time, t_end, stable);
             let t_new = if lands { t_end } else { self.state.time + dt };
             let motion = kinematics(t_new);
             self.check_kinematics(&motion)?;
-            self.step(dt, t_new, &motion)?;
+            self.step(dt, t_new, &motion, window)?;
             self.state.last_limit = if dt < stable { Limit::Landing } else { limit };
         }
         Ok(())
@@ -224,10 +228,16 @@ impl<const D: usize> Solver<D> {
     }
 
     /// One Newmark step of size dt ending at t_new, computed on a copy of the state that
-    /// replaces it only when the step is sound.
-    fn step(&mut self, dt: f64, t_new: f64, kinematics: &TankKinematics) -> Result<(), SolverError> {
+    /// replaces it only when the step is sound. Its loads add to the impulse of the advance
+    /// that began at `window`: the first step opens it, so that a refused first step leaves the
+    /// last advance's mean loads in place with the rest of the state.
+    fn step(&mut self, dt: f64, t_new: f64, kinematics: &TankKinematics, window: f64) -> Result<(), SolverError> {
         let Self { config, state, trial, scratch, pool, .. } = self;
         trial.clone_from(state);
+        if trial.impulse.since != window {
+            trial.impulse = Impulse::opening_at(window);
+        }
+        let before = (trial.loads, config.rigid_acceleration(&trial.kinematics, trial.time));
         pool.install(|| {
             drift(config, trial, scratch, dt);
             check_drift(config, trial)?;
@@ -240,6 +250,8 @@ impl<const D: usize> Solver<D> {
             let power = evaluate(config, trial, scratch, kinematics, t_new);
             correct(config, trial, scratch, dt);
             trial.budget.add_step(&power, dt);
+            let after = config.rigid_acceleration(kinematics, t_new);
+            trial.impulse.add_step((&before.0, &before.1), (&trial.loads, &after), config.newmark.gamma, dt);
             check_finite(trial)
         })
         .map_err(|reason| SolverError::Unstable { time: state.time, reason })?;

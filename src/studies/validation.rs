@@ -63,7 +63,7 @@ pub fn hydrostatic<const D: usize>(scene: &Scene, settled_from: f64) -> Result<H
         // The bottom layer's pressure taken down to z = 0.
         let floor = bottom.iter().map(|&i| p.pressure[i] + p.density[i] * g * p.position[i][D - 1]).sum::<f64>()
             / bottom.len() as f64;
-        (d.time, floor, -d.force.z, d.max_velocity, d.fluid_mass, d.moment.y)
+        (d.time, floor, -d.instant.force.z, d.max_velocity, d.fluid_mass, d.instant.moment.y)
     })?;
     let settled: Vec<_> = samples.iter().filter(|s| s.0 >= settled_from - 1e-9).collect();
     let n = settled.len() as f64;
@@ -270,9 +270,9 @@ pub fn forced_surge(scene: &Scene) -> Result<Surge, SolverError> {
         omega,
     );
     Ok(Surge {
-        force: amplitude_of(rows.iter().map(|d| d.force.x).collect()),
+        force: amplitude_of(rows.iter().map(|d| d.instant.force.x).collect()),
         expected_force,
-        sloshing_force: amplitude_of(rows.iter().map(|d| d.sloshing_force.x).collect()),
+        sloshing_force: amplitude_of(rows.iter().map(|d| d.instant.sloshing_force.x).collect()),
         expected_sloshing_force,
     })
 }

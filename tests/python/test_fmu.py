@@ -47,6 +47,9 @@ COLUMNS = {
     "work.density_diffusion": "work_density_diffusion",
     "work.side_walls": "work_side_walls",
     "work.wall_model": "work_wall_model",
+    "force_instant.x": "force_instant_x",
+    "sloshing_force_instant.x": "sloshing_force_instant_x",
+    "moment_instant.y": "moment_instant_y",
 }
 OUTPUTS = list(COLUMNS)
 
