@@ -39,7 +39,7 @@ pub struct Simulation {
     observer: Observer,
 }
 
-/// Calls `$body` with `$s` bound to the solver of either dimension: with `Simulation::new`, the
+/// Calls `$body` with `$s` bound to the solver of either dimension: with `Simulation::build`, the
 /// one place the scene's dimension picks the solver.
 macro_rules! with_solver {
     ($self:expr, $s:ident => $body:expr) => {
@@ -60,19 +60,21 @@ impl Simulation {
     /// Builds the particles of a validated scene and settles them when the scene says
     /// (eq. 80); `kinematics` is the tank motion at t = 0.
     pub fn new(scene: &Scene, kinematics: TankKinematics) -> Result<Self, SolverError> {
-        let solver = match scene.dimension {
-            2 => Dimensioned::Two(Solver::new(scene, kinematics)?),
-            _ => Dimensioned::Three(Solver::new(scene, kinematics)?),
-        };
-        Ok(Self { solver, observer: Observer::new(scene) })
+        Self::build(scene, kinematics, true)
     }
 
     /// The same, unsettled: for a state that is restored next.
     pub fn unsettled(scene: &Scene) -> Result<Self, SolverError> {
-        let kinematics = TankKinematics::default();
+        Self::build(scene, TankKinematics::default(), false)
+    }
+
+    fn build(scene: &Scene, kinematics: TankKinematics, settle: bool) -> Result<Self, SolverError> {
+        fn solver<const D: usize>(scene: &Scene, k: TankKinematics, settle: bool) -> Result<Solver<D>, SolverError> {
+            if settle { Solver::new(scene, k) } else { Solver::unsettled(scene, k) }
+        }
         let solver = match scene.dimension {
-            2 => Dimensioned::Two(Solver::unsettled(scene, kinematics)?),
-            _ => Dimensioned::Three(Solver::unsettled(scene, kinematics)?),
+            2 => Dimensioned::Two(solver(scene, kinematics, settle)?),
+            _ => Dimensioned::Three(solver(scene, kinematics, settle)?),
         };
         Ok(Self { solver, observer: Observer::new(scene) })
     }
