@@ -80,7 +80,7 @@
     <!-- 20 --><ScalarVariable name="physics.body_force" valueReference="18" description="gravity and the tank's inertial force" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 21 --><ScalarVariable name="output.vtk_folder" valueReference="19" description="folder for ParaView particle snapshots particles_NNNNNN.vtp, NNNNNN = t / output.vtk_interval; empty = none" causality="parameter" variability="fixed" initial="exact">
+    <!-- 21 --><ScalarVariable name="output.vtk_folder" valueReference="19" description="folder for ParaView particle snapshots particles_NNNNNN.vtp, NNNNNN = t / output.vtk_interval, and their time collection particles.pvd; empty = none" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- 22 --><ScalarVariable name="output.vtk_interval" valueReference="20" description="time between particle snapshots; 0 = none" causality="parameter" variability="fixed" initial="exact">

@@ -413,5 +413,20 @@ fn particle_snapshots_are_written_at_their_interval() {
     let mut names: Vec<String> =
         std::fs::read_dir(&folder).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
     names.sort();
-    assert_eq!(names, ["particles_000000.vtp", "particles_000001.vtp", "particles_000002.vtp"]);
+    assert_eq!(names, ["particles.pvd", "particles_000000.vtp", "particles_000001.vtp", "particles_000002.vtp"]);
+    // the time collection lists each snapshot with its time, as the CLI's does
+    let pvd = std::fs::read_to_string(folder.join("particles.pvd")).unwrap();
+    let entries: Vec<(f64, &str)> = pvd
+        .split("<DataSet timestep=\"")
+        .skip(1)
+        .map(|entry| {
+            let time = entry.split('"').next().unwrap().parse().unwrap();
+            (time, entry.split("file=\"").nth(1).unwrap().split('"').next().unwrap())
+        })
+        .collect();
+    assert_eq!(entries.len(), 3, "{pvd}");
+    for (k, (time, file)) in entries.iter().enumerate() {
+        assert!((time - 2e-3 * k as f64).abs() < 1e-12, "{pvd}");
+        assert_eq!(*file, names[k + 1]);
+    }
 }

@@ -2,9 +2,11 @@
 //! when a state is saved or restored. The generic FMI state machine around it is `instance`.
 
 use super::variables::{self, Values};
+use crate::run::output;
 use crate::run::simulation::{Simulation, Snapshot, SolverError, TankKinematics};
 use crate::scene::{Scene, SceneError};
 use nalgebra::Vector3;
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 /// Relative tolerance on the communication point and the stop time (jitter of the master's
@@ -18,8 +20,9 @@ pub struct SloshingTank {
     /// d(input)/dt over the coming step, from fmi2SetRealInputDerivatives.
     pub input_derivatives: [f64; 3],
     simulation: Option<Simulation>,
-    /// Index k of the last particle snapshot written, at t = k * output.vtk_interval.
-    vtk_written: Option<u64>,
+    /// The particle snapshots written, by index k (at t = k * output.vtk_interval): the time
+    /// collection particles.pvd lists them.
+    snapshots: BTreeMap<u64, f64>,
 }
 
 impl SloshingTank {
@@ -73,21 +76,26 @@ impl SloshingTank {
         (line, result)
     }
 
-    /// Writes `particles_NNNNNN.vtp` when a multiple of output.vtk_interval has been reached;
-    /// Err says why a snapshot could not be written.
+    /// Writes `particles_NNNNNN.vtp` when a multiple of output.vtk_interval has been reached,
+    /// and rewrites the time collection `particles.pvd` beside it (ParaView opens the run as one
+    /// series, as it does the CLI's); Err says why a file could not be written.
     pub fn write_snapshot_if_due(&mut self) -> Result<(), String> {
         let (folder, interval) = (&self.values.vtk_folder, self.values.scene.output.vtk_interval);
         let Some(simulation) = self.simulation.as_ref().filter(|_| !folder.is_empty() && interval > 0.0) else {
             return Ok(());
         };
         let k = (simulation.time() / interval + TIME_TOLERANCE).floor() as u64;
-        if self.vtk_written.is_some_and(|written| written >= k) {
+        if self.snapshots.last_key_value().is_some_and(|(&written, _)| written >= k) {
             return Ok(());
         }
-        let path = PathBuf::from(folder).join(format!("particles_{k:06}.vtp"));
-        let written = std::fs::create_dir_all(folder).and_then(|()| simulation.write_vtk(&path));
-        self.vtk_written = Some(k);
-        written.map_err(|e| format!("cannot write the particle snapshot {}: {e}", path.display()))
+        let folder = PathBuf::from(folder);
+        let path = folder.join(snapshot_name(k));
+        let written = std::fs::create_dir_all(&folder).and_then(|()| simulation.write_vtk(&path));
+        self.snapshots.insert(k, simulation.time());
+        written.map_err(|e| format!("cannot write the particle snapshot {}: {e}", path.display()))?;
+        let collection: Vec<(f64, String)> = self.snapshots.iter().map(|(&k, &t)| (t, snapshot_name(k))).collect();
+        let pvd = folder.join("particles.pvd");
+        output::write_pvd(&pvd, &collection).map_err(|e| format!("cannot write {}: {e}", pvd.display()))
     }
 
     pub fn snapshot(&self) -> Snapshot {
@@ -112,9 +120,16 @@ impl SloshingTank {
         self.values =
             Values { scene, vtk_folder: vtk_folder.to_owned(), acceleration, outputs: Some(simulation.diagnostics()) };
         self.input_derivatives = [0.0; 3];
-        self.vtk_written = None;
+        // the snapshots after the restored time belong to the abandoned run: written again as
+        // the run goes on
+        let time = simulation.time();
+        self.snapshots.retain(|_, &mut t| t <= time * (1.0 + TIME_TOLERANCE));
         Ok(())
     }
+}
+
+fn snapshot_name(k: u64) -> String {
+    format!("particles_{k:06}.vtp")
 }
 
 /// A validation error with the scene field replaced by the FMI variable that sets it.

@@ -344,7 +344,7 @@ pub static VARIABLES: &[Variable] = &[
         "output.vtk_folder",
         19,
         NO_UNIT,
-        "folder for ParaView particle snapshots particles_NNNNNN.vtp, NNNNNN = t / output.vtk_interval; empty = none",
+        "folder for ParaView particle snapshots particles_NNNNNN.vtp, NNNNNN = t / output.vtk_interval, and their time collection particles.pvd; empty = none",
         Access::String { get: |v| &v.vtk_folder, set: Some(|v, x| v.vtk_folder = x.to_owned()) },
     ),
     parameter(
