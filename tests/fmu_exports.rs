@@ -394,6 +394,24 @@ fn input_derivatives_ramp_the_input_over_one_step_only() {
     assert_eq!(held[0], simulation.diagnostics().mean.force.x, "the derivative is cleared after its step");
 }
 
+/// numerics.resolution = 0 (draft) sets dx = tank.length / 25 at initialisation, which
+/// numerics.dx then reads back, and the solver log names the preset.
+#[test]
+fn a_resolution_preset_sets_the_spacing() {
+    let fmu = Fmu::new();
+    let (draft, categories) = (0, [c"logSolver".as_ptr()]);
+    // SAFETY: one-element arrays, one category string; a live instance.
+    unsafe {
+        assert_eq!(fmi2SetDebugLogging(fmu.c, fmi2True, 1, categories.as_ptr()), fmi2OK);
+        assert_eq!(fmi2SetInteger(fmu.c, &vr("numerics.resolution"), 1, &draft), fmi2OK);
+        assert_eq!(fmi2SetupExperiment(fmu.c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(fmu.c), fmi2OK);
+    }
+    assert_eq!(fmu.get_real("numerics.dx"), fmu.get_real("tank.length") / 25.0);
+    assert!(fmu.logged("resolution draft (numerics.resolution): dx = 4.5200e-4 m = L/25.0"), "{:?}", fmu.messages());
+}
+
 #[test]
 fn particle_snapshots_are_written_at_their_interval() {
     let folder = std::env::temp_dir().join(format!("slosh-fmu-vtk-{}", std::process::id()));

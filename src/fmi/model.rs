@@ -29,6 +29,7 @@ impl SloshingTank {
     /// Validates the parameters and builds the simulation with the inputs at the start time;
     /// returns the lines for the solver log, or why the parameters are refused.
     pub fn initialise(&mut self) -> Result<Vec<String>, String> {
+        self.values.scene.apply_resolution();
         let scene = &self.values.scene;
         scene.validate().map_err(|e| format!("invalid parameter {}", describe_scene_error(&e)))?;
         let kinematics = TankKinematics { acceleration: Vector3::from(self.values.acceleration) };

@@ -3,7 +3,7 @@
 
 use crate::run::diagnostics::Diagnostics;
 use crate::scene::bounds;
-use crate::scene::{ArtificialViscosity, LaminarOperator, Motion, Scene, SurfaceTensionModel, Switch};
+use crate::scene::{ArtificialViscosity, LaminarOperator, Motion, Resolution, Scene, SurfaceTensionModel, Switch};
 
 /// Everything a variable can be bound to: the scene (parameters), the VTK folder, the inputs
 /// and the outputs of the last communication point.
@@ -274,7 +274,23 @@ pub static VARIABLES: &[Variable] = &[
         "c0 over the largest expected liquid speed (Mach rule)",
         real!(scene.fluid.mach_factor),
     ),
-    parameter("numerics.dx", 10, M, "initial particle spacing", real!(scene.numerics.dx)),
+    enumeration(
+        "numerics.resolution",
+        33,
+        4,
+        "a preset for the speed-accuracy trade, measured on the 2D millimetre tank (docs/accuracy.md): 0 draft, 25 particles along the tank (first-mode frequency -1.9 %, surge force +1.1 %, 6-13 s of wall time per simulated second on two cores); 1 standard, 50 (-0.8 %, +0.5 %, 36-72 s); 2 fine, 100 (-0.3 %, +0.2 %, 241-356 s); 3 custom, numerics.dx as set",
+        choice!(
+            [Resolution::Draft, Resolution::Standard, Resolution::Fine, Resolution::Custom],
+            scene.numerics.resolution
+        ),
+    ),
+    parameter(
+        "numerics.dx",
+        10,
+        M,
+        "initial particle spacing (numerics.resolution = custom; a preset sets it to tank.length / its particles along the tank)",
+        real!(scene.numerics.dx),
+    ),
     parameter(
         "numerics.h_over_dx",
         11,
@@ -707,6 +723,23 @@ mod tests {
                     assert_eq!(get(&values), "out", "{}", v.name);
                 }
                 _ => assert_eq!(v.causality, Causality::Output, "{} has no setter", v.name),
+            }
+        }
+    }
+
+    /// The presets' description quotes the ladder the scene's report quotes.
+    #[test]
+    fn the_resolution_presets_are_described_with_the_ladders_numbers() {
+        let description = VARIABLES.iter().find(|v| v.name == "numerics.resolution").unwrap().description;
+        for rung in crate::scene::resolution::LADDER {
+            let (fast, slow) = rung.wall_time_per_second;
+            for quoted in [
+                format!("{}", rung.particles_along),
+                format!("{:+.1} %", 100.0 * rung.frequency_error),
+                format!("{:+.1} %", 100.0 * rung.force_error),
+                format!("{fast:.0}-{slow:.0} s"),
+            ] {
+                assert!(description.contains(&quoted), "{quoted} in {description}");
             }
         }
     }

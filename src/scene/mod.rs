@@ -6,6 +6,7 @@
 pub mod bounds;
 pub mod dimensionless;
 pub mod motion;
+pub mod resolution;
 pub mod resolve;
 pub mod validate;
 
@@ -13,6 +14,7 @@ pub use crate::sph::boundary::WallSlip;
 pub use crate::sph::continuity::DensityDiffusion;
 pub use crate::sph::viscosity::{ArtificialViscosity, LaminarOperator};
 use nalgebra::Vector3;
+pub use resolution::Resolution;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -107,6 +109,9 @@ pub struct Fluid {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Numerics {
+    /// A preset for the speed-accuracy trade, which sets dx from the tank length; `custom`
+    /// (the default) keeps dx as given.
+    pub resolution: Resolution,
     pub dx: f64,
     pub h_over_dx: f64,
     pub cfl: f64,
@@ -346,7 +351,8 @@ impl Default for Fluid {
 impl Default for Numerics {
     fn default() -> Self {
         Self {
-            // L / 40 of the default tank: 0.7 % on its first-mode frequency (docs/accuracy.md)
+            resolution: Resolution::Custom,
+            // L / 40 of the default tank, between the ladder's L/25 and L/50 (docs/accuracy.md)
             dx: 2.825e-4,
             h_over_dx: 2.0,
             cfl: 0.25,
@@ -404,7 +410,8 @@ impl Default for Output {
 
 impl Scene {
     pub fn from_toml_str(text: &str) -> Result<Self, SceneError> {
-        let scene: Scene = toml::from_str(text).map_err(|e| SceneError::Parse(e.to_string()))?;
+        let mut scene: Scene = toml::from_str(text).map_err(|e| SceneError::Parse(e.to_string()))?;
+        scene.apply_resolution();
         scene.validate()?;
         Ok(scene)
     }

@@ -175,7 +175,8 @@ impl Scene {
     /// first-mode damping that each running term is expected to give, and how the run starts.
     pub fn report(&self) -> Vec<String> {
         let resolved = self.resolve();
-        let mut lines = resolved.groups.report(self.fluid.viscosity);
+        let mut lines = vec![self.resolution_report()];
+        lines.extend(resolved.groups.report(self.fluid.viscosity));
         if self.sloshes() {
             lines.push(resolved.damping_report(self));
         }

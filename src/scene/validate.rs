@@ -92,6 +92,16 @@ impl Scene {
     fn validate_numerics(&self) -> Result<(), SceneError> {
         let n = &self.numerics;
         self.check("numerics.dx", n.dx)?;
+        if let Some(dx) = self.preset_dx().filter(|&dx| dx != n.dx) {
+            return Err(invalid(
+                "numerics.dx",
+                n.dx,
+                format!(
+                    "numerics.resolution = {} sets it to {dx:e} (Scene::apply_resolution); choose custom to set dx",
+                    n.resolution.name()
+                ),
+            ));
+        }
         self.check("numerics.h_over_dx", n.h_over_dx)?;
         self.check("numerics.cfl", n.cfl)?;
         self.check("numerics.force_factor", n.force_factor)?;
