@@ -71,20 +71,22 @@ fn the_packaged_fmu_runs_under_the_fmi_crate() {
     }
     let mass = density * depth * length * width;
     let g = 9.81;
-    let (fx, fz) = (vr(&import, "force.x"), vr(&import, "force.z"));
+    let (fx, fz) = (vr(&import, "force_instant.x"), vr(&import, "force_instant.z"));
     let weight = get_real(&mut tank, fz);
     println!("m = {mass:e} kg, force.z at t = 0: {weight:e} N, -m g = {:e} N", -mass * g);
     // Hydrostatics: the liquid at rest weighs on the floor, within 5 % at 12 particles per depth.
     assert!((weight / (-mass * g) - 1.0).abs() < 0.05, "force.z = {weight:e} N at rest, -m g = {:e} N", -mass * g);
 
     tank.set_real(&[vr(&import, "tank.acceleration.x")], &[a_x]).unwrap();
+    // The loads at each communication point, which the potential theory below is sampled at
+    // (force.* are their means over the step, formulation eq. 81).
     let outputs: Vec<u32> = [
-        "force.x",
-        "force.y",
-        "force.z",
-        "sloshing_force.x",
-        "sloshing_force.z",
-        "moment.y",
+        "force_instant.x",
+        "force_instant.y",
+        "force_instant.z",
+        "sloshing_force_instant.x",
+        "sloshing_force_instant.z",
+        "moment_instant.y",
         "kinetic_energy",
         "probe_left.elevation",
         "probe_right.elevation",
