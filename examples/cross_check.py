@@ -20,11 +20,10 @@ fmpy's cross-check validator and simulates it against SloshingTank_ref.csv.
 """
 
 import argparse
-import math
 from pathlib import Path
 
-import numpy as np
 from fmpy import read_model_description, simulate_fmu
+from sweep import surge_table
 
 MODEL = "SloshingTank"
 PLATFORM = "linux64"
@@ -32,7 +31,6 @@ TOOL = "slosh"
 REL_TOL = 1e-4
 SURGE_AMPLITUDE = 1.0
 SURGE_FREQUENCY = 10.0
-INPUTS = ["tank.acceleration.x", "tank.acceleration.y", "tank.acceleration.z"]
 
 
 def model_folder(root, version):
@@ -51,11 +49,9 @@ def settings(model_description):
 
 
 def input_table(opts):
-    """The surge at every communication point of the default experiment."""
-    steps = round((opts["StopTime"] - opts["StartTime"]) / opts["StepSize"])
-    times = [opts["StartTime"] + k * opts["StepSize"] for k in range(steps + 1)]
-    rows = [(t, SURGE_AMPLITUDE * math.sin(2.0 * math.pi * SURGE_FREQUENCY * t), 0.0, 0.0) for t in times]
-    return np.array(rows, dtype=[(name, np.float64) for name in ["time"] + INPUTS])
+    """The surge at every communication point of the default experiment, which starts at 0."""
+    assert opts["StartTime"] == 0.0, "the surge table starts at t = 0"
+    return surge_table(SURGE_FREQUENCY, SURGE_AMPLITUDE, opts["StopTime"], opts["StepSize"])
 
 
 def real_outputs(model_description):

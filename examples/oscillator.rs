@@ -303,11 +303,6 @@ fn run_sweep(options: &Options, (start, end, count): (f64, f64, usize)) -> Resul
     Ok(())
 }
 
-/// Frequency and damping ratio of each free decay beside the bare structure's analytic values
-/// and the 2-DOF equivalent model's two modes (the sloshing mode with the theory's damping and
-/// the walls' frequency drop): omega_d = omega_n sqrt(1 - zeta^2), and the fitted ratio
-/// lambda / omega_d = zeta / sqrt(1 - zeta^2). With `two_modes`, the coupled run's two modes
-/// by the matrix pencil method.
 /// Where docs/coupling.md splits the force's spectrum: the sloshing modes lie below, the
 /// liquid's acoustic ringing (about c0 / L = 200 Hz in the default tank) above.
 const ACOUSTIC_SPLIT_HZ: f64 = 40.0;
@@ -326,6 +321,11 @@ fn print_force_bands(run: &Run, output_names: &[String], step: f64) {
     }
 }
 
+/// Frequency and damping ratio of each free decay beside the bare structure's analytic values
+/// and the 2-DOF equivalent model's two modes (the sloshing mode with the theory's damping and
+/// the walls' frequency drop): omega_d = omega_n sqrt(1 - zeta^2), and the fitted ratio
+/// lambda / omega_d = zeta / sqrt(1 - zeta^2). With `two_modes`, the coupled run's two modes
+/// by the matrix pencil method.
 fn print_free_decay(structure: &Structure, runs: &[(&str, &Run)], tank: &TankModel, two_modes: Option<&Run>) {
     let damped = |(omega, zeta): (f64, f64)| {
         let root = (1.0 - zeta * zeta).sqrt();

@@ -54,7 +54,8 @@ def surge_table(frequency, amplitude, end_time, step):
     """tank.acceleration.x = A sin(2 pi f t) at every communication point."""
     names = ["time", "tank.acceleration.x", "tank.acceleration.y", "tank.acceleration.z"]
     steps = round(end_time / step)
-    rows = [(k * step, amplitude * math.sin(2.0 * math.pi * frequency * k * step), 0.0, 0.0) for k in range(steps + 1)]
+    times = [k * step for k in range(steps + 1)]
+    rows = [(t, amplitude * math.sin(2.0 * math.pi * frequency * t), 0.0, 0.0) for t in times]
     return np.array(rows, dtype=[(n, np.float64) for n in names])
 
 
