@@ -4,7 +4,7 @@
 //!     cargo build --release && target/release/slosh fmu --out target/fmu/SloshingTank.fmu
 //!     cargo run --release --example coupling_stability -- [--fmu PATH] [--param NAME=VALUE ...]
 //!         [--ratios 0.1,0.3,1,3,10] [--steps 2.5e-4,5e-4,1e-3,2e-3,3e-3,5e-3] [--x0 1e-5]
-//!         [--end-time 0.3] [--out DIR]
+//!         [--end-time 0.3] [--ramp] [--out DIR]
 //!
 //! Each case is a free decay from x0 of a structure of mass M = m_liq / ratio and stiffness
 //! K = M (2 pi 10 Hz)^2, undamped, with the liquid at rest: nothing can raise |x| above x0,
@@ -21,7 +21,7 @@ mod options;
 use clap::Parser;
 use figure::{Curve, Panel};
 use plotters::style::RGBColor;
-use slosh::cosim::coupling::{self, CoupledTank, CouplingError, Implicit, Run, Scheme};
+use slosh::cosim::coupling::{self, CoupledTank, CouplingError, Implicit, Input, Run, Scheme};
 use slosh::cosim::fmu_tank::{self, FmuTank};
 use slosh::cosim::oscillator::{Forcing, Oscillator, Structure};
 use std::io::Write;
@@ -45,6 +45,10 @@ struct Options {
     x0: f64,
     #[arg(long, default_value_t = 0.3)]
     end_time: f64,
+    /// implicit steps ramp the tank's input from a(t) to a(t + h) and read the force at t + h
+    /// (force_instant.x) instead of holding a(t + h) against the step's mean force
+    #[arg(long)]
+    ramp: bool,
     #[arg(long, default_value = "out/coupling_stability")]
     out: PathBuf,
 }
@@ -108,14 +112,14 @@ impl CoupledTank for Guarded {
     fn output_names(&self) -> Vec<String> {
         self.tank.output_names()
     }
-    fn set_acceleration(&mut self, acceleration: f64) -> Result<(), CouplingError> {
+    fn set_acceleration(&mut self, acceleration: f64, rate: f64) -> Result<(), CouplingError> {
         if acceleration.abs() > self.limit {
             return Err(CouplingError::Tank(format!(
                 "diverged: tank acceleration {acceleration:e} m/s^2, beyond {:e}",
                 self.limit
             )));
         }
-        self.tank.set_acceleration(acceleration)
+        self.tank.set_acceleration(acceleration, rate)
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), CouplingError> {
         self.tank.do_step(t, h)
@@ -149,7 +153,8 @@ fn run_case(
     let oscillator =
         Oscillator::new(Structure::from_damping_ratio(mass, mass * omega * omega, 0.0, 0.0), Forcing::None);
     let mut tank = Guarded {
-        tank: FmuTank::load(&options.fmu, &options.parameters, options.end_time)?,
+        tank: FmuTank::load(&options.fmu, &options.parameters, options.end_time)?
+            .with_interface_force(if options.ramp { "force_instant.x" } else { fmu_tank::INTERFACE_FORCE })?,
         limit: DIVERGED_ACCELERATION * omega * omega * options.x0,
     };
     let run = coupling::run(&oscillator, &mut tank, options.x0, 0.0, step, options.end_time, scheme)?;
@@ -177,7 +182,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let f1 = slosh::studies::reference::sloshing_frequency(1, length, depth, 9.81, probe.sigma_over_rho()?)
         / (2.0 * std::f64::consts::PI);
     eprintln!("tank: m_liq = {liquid_mass:e} kg, first sloshing mode {f1:.3} Hz by linear theory; structures at 10 Hz");
-    let schemes = [("explicit", Scheme::Explicit), ("implicit", Scheme::Implicit(Implicit::default()))];
+    let input = if options.ramp { Input::Ramp } else { Input::Hold };
+    let schemes =
+        [("explicit", Scheme::Explicit), ("implicit", Scheme::Implicit(Implicit { input, ..Implicit::default() }))];
     let mut cases = Vec::new();
     for &ratio in &options.ratios {
         for &step in &options.steps {

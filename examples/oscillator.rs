@@ -5,7 +5,8 @@
 //!     cargo run --release --example oscillator -- [--fmu PATH] [--param NAME=VALUE ...]
 //!         [--mass M] [--stiffness K] [--damping-ratio ZETA] [--c2 C2]
 //!         [--forcing none|force|base --amplitude A --frequency HZ]
-//!         [--step H] [--scheme explicit|implicit] [--end-time T] [--x0 X0] [--out DIR]
+//!         [--step H] [--scheme explicit|implicit [--input hold|ramp]] [--interface-force NAME]
+//!         [--end-time T] [--x0 X0] [--out DIR]
 //!         [--sweep F_START:F_END:COUNT]
 //!
 //! Without options: the seed's structure (M = 0.275 kg, K = 1100 N/m, 0.3 % damping) carrying
@@ -29,7 +30,7 @@ use clap::{Parser, ValueEnum};
 use figure::{Curve, Panel};
 use plotters::style::{BLACK, BLUE, RED, RGBColor};
 use slosh::cosim::analysis;
-use slosh::cosim::coupling::{self, CoupledTank, CouplingError, Implicit, NoTank, Run, Scheme};
+use slosh::cosim::coupling::{self, CoupledTank, CouplingError, Implicit, Input, NoTank, Run, Scheme};
 use slosh::cosim::fmu_tank::{self, FmuTank};
 use slosh::cosim::frequency_response::{self, ResponsePoint, Sweep};
 use slosh::cosim::oscillator::{Forcing, Oscillator, Structure};
@@ -42,6 +43,16 @@ use std::path::{Path, PathBuf};
 enum CouplingScheme {
     Explicit,
     Implicit,
+}
+
+/// What an implicit step gives the tank (`coupling::Input`).
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum InputKind {
+    /// the end-of-step acceleration, held: second order with force.x
+    Hold,
+    /// a ramp from a(t) to a(t + h) (fmi2SetRealInputDerivatives): second order with
+    /// force_instant.x
+    Ramp,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -91,6 +102,9 @@ struct Options {
     /// implicit coupling: iterations per step at most
     #[arg(long, default_value_t = Implicit::default().max_iterations)]
     max_iterations: usize,
+    /// implicit coupling: the tank's input over a step
+    #[arg(long, value_enum, default_value = "hold")]
+    input: InputKind,
     #[arg(long, default_value_t = 1.0)]
     end_time: f64,
     /// initial displacement [m]
@@ -159,6 +173,10 @@ impl Options {
             CouplingScheme::Implicit => Scheme::Implicit(Implicit {
                 relative_tolerance: self.tolerance,
                 max_iterations: self.max_iterations,
+                input: match self.input {
+                    InputKind::Hold => Input::Hold,
+                    InputKind::Ramp => Input::Ramp,
+                },
                 ..Implicit::default()
             }),
         }

@@ -8,7 +8,7 @@
 mod packaged_fmu;
 
 use slosh::cosim::analysis;
-use slosh::cosim::coupling::{self, Implicit, NoTank, Run, Scheme};
+use slosh::cosim::coupling::{self, Implicit, Input, NoTank, Run, Scheme};
 use slosh::cosim::fmu_tank::{self, FmuTank};
 use slosh::cosim::oscillator::{Forcing, Oscillator, Structure};
 use slosh::studies::reference;
@@ -121,6 +121,61 @@ fn explicit_and_implicit_coupling_agree_at_a_small_mass_ratio() {
     std::fs::remove_dir_all(fmu.parent().unwrap()).ok();
 }
 
+/// The gravity-only 7.2 mm tank, half full.
+const GRAVITY_TANK: [(&str, f64); 5] = [
+    ("tank.length", 7.2e-3),
+    ("tank.width", 5.0e-3),
+    ("tank.height", 7.2e-3),
+    ("fill.height", 3.6e-3),
+    ("surface_tension.model", 0.0),
+];
+
+/// An undamped structure at 10 Hz whose mass is the liquid's in the tank of `tank_parameters`.
+fn structure_as_heavy_as_the_liquid(fmu: &Path, tank_parameters: &[(&str, f64)], end_time: f64) -> Oscillator {
+    let mass =
+        FmuTank::load(fmu, &parameters(tank_parameters), end_time).and_then(|mut tank| tank.liquid_mass()).unwrap();
+    let stiffness = mass * (2.0 * std::f64::consts::PI * 10.0f64).powi(2);
+    Oscillator::new(Structure::from_damping_ratio(mass, stiffness, 0.0, 0.0), Forcing::None)
+}
+
+/// Issue 16, item 4: the structure takes the interface force as its force at t + h, so an
+/// implicit step is second order in h when the tank's input is centred with that force: the
+/// acceleration ramped from a(t) to a(t + h) (fmi2SetRealInputDerivatives) with the force at
+/// t + h, and first order with that acceleration held (the liquid's answer then lags by h / 2).
+/// Observed order p = log2(d(h) / d(h/2)), d(h) = max |x_h - x_{h/2}|, from h = 2, 1 and 0.5 ms
+/// at a mass ratio of 1 (docs/coupling.md: 1.97 and 2.00 ramped, 0.98 and 1.04 held). The
+/// internal step is fixed (numerics.fixed_dt divides every h) and the structure starts from
+/// x = 0 at speed v0, so that neither the liquid's own time step nor a jump of the input at
+/// t = 0 enters the differences.
+#[test]
+fn a_ramped_input_makes_the_implicit_coupling_second_order() {
+    let fmu = packaged("order");
+    let end_time = 0.05;
+    let tank_parameters: Vec<_> = GRAVITY_TANK.into_iter().chain([("numerics.fixed_dt", 5e-5)]).collect();
+    let oscillator = structure_as_heavy_as_the_liquid(&fmu, &tank_parameters, end_time);
+    let orders = |input: Input| {
+        let runs: Vec<Run> = [2e-3, 1e-3, 5e-4]
+            .iter()
+            .map(|&step| {
+                let mut tank = FmuTank::load(&fmu, &parameters(&tank_parameters), end_time)
+                    .and_then(|tank| tank.with_interface_force("force_instant.x"))
+                    .unwrap();
+                let scheme = Scheme::Implicit(Implicit { input, ..Implicit::default() });
+                coupling::run(&oscillator, &mut tank, 0.0, 6e-4, step, end_time, scheme)
+                    .and_then(Run::completed)
+                    .unwrap()
+            })
+            .collect();
+        let (d, d_half) = (runs[0].change_on_halving(&runs[1]), runs[1].change_on_halving(&runs[2]));
+        println!("{input:?}: d(2 ms) = {d:e} m, d(1 ms) = {d_half:e} m, order {}", (d / d_half).log2());
+        (d / d_half).log2()
+    };
+    let (ramped, held) = (orders(Input::Ramp), orders(Input::Hold));
+    assert!(ramped > 1.8, "ramped input: observed order {ramped}");
+    assert!(held < 1.2, "held input: observed order {held}");
+    std::fs::remove_dir_all(fmu.parent().unwrap()).ok();
+}
+
 /// Issue 4, validation 3: a structure tuned to the tank's first sloshing mode, with the mode's
 /// mass 5 % of the structure and liquid, rings in two modes whose frequencies are those of the
 /// 2-DOF equivalent mechanical model (linear sloshing theory's m_1 and omega_1 of the same tank)
@@ -185,19 +240,9 @@ fn a_tuned_tank_splits_the_resonance_as_the_two_dof_model() {
 fn at_a_mass_ratio_of_one_explicit_coupling_diverges_and_implicit_does_not() {
     let fmu = packaged("added-mass");
     let (x0, step, end_time) = (1e-5, 2e-3, 0.3);
-    let tank_parameters = [
-        ("tank.length", 7.2e-3),
-        ("tank.width", 5.0e-3),
-        ("tank.height", 7.2e-3),
-        ("fill.height", 3.6e-3),
-        ("surface_tension.model", 0.0),
-    ];
-    let mass =
-        FmuTank::load(&fmu, &parameters(&tank_parameters), end_time).and_then(|mut tank| tank.liquid_mass()).unwrap();
-    let stiffness = mass * (2.0 * std::f64::consts::PI * 10.0f64).powi(2);
-    let oscillator = Oscillator::new(Structure::from_damping_ratio(mass, stiffness, 0.0, 0.0), Forcing::None);
+    let oscillator = structure_as_heavy_as_the_liquid(&fmu, &GRAVITY_TANK, end_time);
     let coupled = |scheme: Scheme| {
-        let mut tank = FmuTank::load(&fmu, &parameters(&tank_parameters), end_time).unwrap();
+        let mut tank = FmuTank::load(&fmu, &parameters(&GRAVITY_TANK), end_time).unwrap();
         coupling::run(&oscillator, &mut tank, x0, 0.0, step, end_time, scheme).unwrap()
     };
     let dt = fmu_tank::RECORDED_OUTPUTS.iter().position(|name| *name == "solver.dt").unwrap();

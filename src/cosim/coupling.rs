@@ -27,7 +27,9 @@ pub enum CouplingError {
 pub trait CoupledTank {
     /// Names of the values `outputs` returns, in order.
     fn output_names(&self) -> Vec<String>;
-    fn set_acceleration(&mut self, acceleration: f64) -> Result<(), CouplingError>;
+    /// The tank's acceleration at the communication point t and its rate over the coming step:
+    /// the tank is to move with a(s) = acceleration + rate (s - t) until t + h.
+    fn set_acceleration(&mut self, acceleration: f64, rate: f64) -> Result<(), CouplingError>;
     /// Advances the tank from t to t + h.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), CouplingError>;
     /// Force of the liquid on the tank along x [N].
@@ -46,7 +48,7 @@ impl CoupledTank for NoTank {
     fn output_names(&self) -> Vec<String> {
         Vec::new()
     }
-    fn set_acceleration(&mut self, _: f64) -> Result<(), CouplingError> {
+    fn set_acceleration(&mut self, _: f64, _: f64) -> Result<(), CouplingError> {
         Ok(())
     }
     fn do_step(&mut self, _: f64, _: f64) -> Result<(), CouplingError> {
@@ -75,12 +77,33 @@ pub struct Implicit {
     pub max_iterations: usize,
     /// Relaxation factor of each step's first update, before Aitken has two residuals.
     pub initial_relaxation: f64,
+    pub input: Input,
 }
 
 impl Default for Implicit {
     fn default() -> Self {
-        Self { relative_tolerance: 1e-6, absolute_tolerance: 1e-12, max_iterations: 50, initial_relaxation: 0.5 }
+        Self {
+            relative_tolerance: 1e-6,
+            absolute_tolerance: 1e-12,
+            max_iterations: 50,
+            initial_relaxation: 0.5,
+            input: Input::Hold,
+        }
     }
+}
+
+/// The acceleration an implicit step gives the tank over [t, t + h]. The structure takes the
+/// interface force as its force at t + h, so each input is second order in h with its own
+/// interface force and first order with the other (docs/coupling.md, examples/coupling_order.rs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    /// The structure's acceleration at t + h, held over the step (zero-order hold): the tank's
+    /// answer is then centred on t + h / 2, as is the step's mean force (`force.x`).
+    Hold,
+    /// A linear ramp from the acceleration at t to that at t + h, through the FMU's input
+    /// derivatives (fmi2SetRealInputDerivatives): pairs with the force at t + h
+    /// (`force_instant.x`).
+    Ramp,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -130,6 +153,12 @@ impl Run {
     }
     pub fn displacements(&self) -> Vec<f64> {
         self.samples.iter().map(|s| s.state.x).collect()
+    }
+    /// The largest |x - x_fine| at this run's communication points, `fine` a run with half
+    /// the communication step (every second of its samples): the change of a step halving.
+    pub fn change_on_halving(&self, fine: &Run) -> f64 {
+        let every_second = fine.samples.iter().step_by(2);
+        self.samples.iter().zip(every_second).map(|(c, f)| (c.state.x - f.state.x).abs()).fold(0.0, f64::max)
     }
     /// Damped angular frequency and damping ratio of the displacement
     /// (`analysis::damped_frequency`), for a free decay.
@@ -205,7 +234,7 @@ fn explicit_step(
     t: f64,
     h: f64,
 ) -> Result<(StructureState, f64, usize), CouplingError> {
-    tank.set_acceleration(oscillator.absolute_acceleration(state, t))?;
+    tank.set_acceleration(oscillator.absolute_acceleration(state, t), 0.0)?;
     tank.do_step(t, h)?;
     let force = tank.force()?;
     Ok((structure_step(oscillator, state, t, h, force)?, force, 1))
@@ -216,9 +245,8 @@ fn explicit_step(
 /// structure's acceleration at t + h, and returns F_tank; the residual r = F_tank - F updates
 /// F += omega r. The end-of-step acceleration makes the converged step the monolithic Newmark
 /// step of structure and tank for a tank whose force follows its acceleration at once (an added
-/// mass). The liquid responds to the whole acceleration history, whose piecewise-constant input
-/// is first order either way: SloshingTank.fmu can interpolate inputs (a linear ramp from a(t)
-/// to a(t + h) would be second order), but the fmi crate 0.8 has no fmi2SetRealInputDerivatives.
+/// mass). The liquid responds to the whole acceleration history, which `Input::Ramp` gives it
+/// to second order in h (a linear ramp from a(t) to a(t + h)) and `Input::Hold` to first.
 fn implicit_step(
     oscillator: &Oscillator,
     tank: &mut dyn CoupledTank,
@@ -233,12 +261,17 @@ fn implicit_step(
     let mut relaxation = settings.initial_relaxation;
     let mut previous_residual = None;
     let mut residual = f64::NAN;
+    let start = oscillator.absolute_acceleration(state, t);
     for iteration in 1..=settings.max_iterations {
         let trial = structure_step(oscillator, state, t, h, force)?;
         if iteration > 1 {
             tank.restore_state()?;
         }
-        tank.set_acceleration(oscillator.absolute_acceleration(&trial, t + h))?;
+        let end = oscillator.absolute_acceleration(&trial, t + h);
+        match settings.input {
+            Input::Hold => tank.set_acceleration(end, 0.0)?,
+            Input::Ramp => tank.set_acceleration(start, (end - start) / h)?,
+        }
         tank.do_step(t, h)?;
         let tank_force = tank.force()?;
         residual = tank_force - force;
@@ -271,6 +304,7 @@ mod tests {
     struct RigidMass {
         mass: f64,
         acceleration: f64,
+        rate: f64,
         saved: f64,
     }
 
@@ -278,11 +312,12 @@ mod tests {
         fn output_names(&self) -> Vec<String> {
             vec!["acceleration".into()]
         }
-        fn set_acceleration(&mut self, acceleration: f64) -> Result<(), CouplingError> {
-            self.acceleration = acceleration;
+        fn set_acceleration(&mut self, acceleration: f64, rate: f64) -> Result<(), CouplingError> {
+            (self.acceleration, self.rate) = (acceleration, rate);
             Ok(())
         }
-        fn do_step(&mut self, _: f64, _: f64) -> Result<(), CouplingError> {
+        fn do_step(&mut self, _: f64, h: f64) -> Result<(), CouplingError> {
+            self.acceleration += self.rate * h;
             Ok(())
         }
         fn force(&mut self) -> Result<f64, CouplingError> {
@@ -315,7 +350,7 @@ mod tests {
             .and_then(Run::completed)
             .unwrap();
         let a0 = expected.samples[0].state.a;
-        let mut tank = RigidMass { mass: added, acceleration: a0, saved: a0 };
+        let mut tank = RigidMass { mass: added, acceleration: a0, rate: 0.0, saved: a0 };
         let settings = Implicit { relative_tolerance: 1e-12, absolute_tolerance: 0.0, ..Implicit::default() };
         let coupled = super::run(
             &Oscillator::new(structure, Forcing::None),

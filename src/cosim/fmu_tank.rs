@@ -1,14 +1,15 @@
 //! A packaged SloshingTank.fmu as the tank of `cosim::coupling`, driven through the fmi crate
-//! (rust-fmi 0.8, FMI 2.0 Co-Simulation) as a third-party master drives it: the reference
-//! importer's side of the FMI boundary (examples/oscillator.rs, tests/coupling.rs).
+//! (rust-fmi 0.8, FMI 2.0 Co-Simulation; its raw binding through `fmi2_slave`, for the input
+//! derivatives) as a third-party master drives it: the reference importer's side of the FMI
+//! boundary (examples/oscillator.rs, tests/coupling.rs).
 
 use crate::cosim::coupling::{CoupledTank, CouplingError};
+use crate::cosim::fmi2_slave::Slave;
 use crate::fmi::variables::Values;
 use crate::scene::Scene;
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, FmuState, InstanceCS};
 use fmi::fmi2::schema::ScalarVariableElement;
-use fmi::traits::{FmiImport, FmiStatus};
+use fmi::traits::FmiImport;
 use std::path::Path;
 
 /// The instance name, which the fmi crate gives as the `log` target of the FMU's messages.
@@ -30,13 +31,12 @@ pub const RECORDED_OUTPUTS: [&str; 7] = [
 pub const INTERFACE_FORCE: &str = "force.x";
 
 pub struct FmuTank {
-    instance: InstanceCS,
+    instance: Slave,
     /// Declared after the instance so that it drops after it: it owns the unpacked FMU.
     import: Fmi2Import,
     acceleration: u32,
     force: u32,
     outputs: Vec<u32>,
-    saved: Option<FmuState>,
 }
 
 /// The scene SloshingTank.fmu runs with `parameters` (its defaults for the rest), for what
@@ -60,24 +60,16 @@ impl FmuTank {
     pub fn load(fmu: &Path, parameters: &[(String, f64)], stop_time: f64) -> Result<Self, CouplingError> {
         let import: Fmi2Import =
             fmi::import::from_path(fmu).map_err(|e| tank_error(format!("{}: {e}", fmu.display())))?;
-        let mut instance = import
-            .instantiate_cs(INSTANCE_NAME, false, false)
-            .map_err(|e| tank_error(format!("fmi2Instantiate: {e}")))?;
+        let mut instance = Slave::instantiate(&import, INSTANCE_NAME).map_err(tank_error)?;
         for (name, value) in parameters {
             set_parameter(&import, &mut instance, name, *value)?;
         }
-        Common::setup_experiment(&mut instance, None, 0.0, Some(stop_time))
-            .map_err(|e| tank_error(format!("fmi2SetupExperiment: {e}")))?;
-        Common::enter_initialization_mode(&mut instance)
-            .map_err(|e| tank_error(format!("fmi2EnterInitializationMode: {e}")))?;
-        Common::exit_initialization_mode(&mut instance)
-            .map_err(|e| tank_error(format!("fmi2ExitInitializationMode: {e}")))?;
+        instance.initialise(0.0, stop_time).map_err(tank_error)?;
         let vr = |name: &str| value_reference(&import, name);
         Ok(Self {
             acceleration: vr("tank.acceleration.x")?,
             force: vr(INTERFACE_FORCE)?,
             outputs: RECORDED_OUTPUTS.iter().map(|name| vr(name)).collect::<Result<_, _>>()?,
-            saved: None,
             instance,
             import,
         })
@@ -101,7 +93,7 @@ impl FmuTank {
     pub fn sigma_over_rho(&mut self) -> Result<f64, CouplingError> {
         let vr = value_reference(&self.import, "surface_tension.model")?;
         let mut model = [0];
-        self.instance.get_integer(&[vr], &mut model).map_err(|e| tank_error(format!("fmi2GetInteger: {e}")))?;
+        self.instance.get_integer(&[vr], &mut model).map_err(tank_error)?;
         Ok(if model[0] == 0 { 0.0 } else { self.real("surface_tension.sigma")? / self.real("fluid.density")? })
     }
 
@@ -114,7 +106,7 @@ impl FmuTank {
 
     fn get_real(&mut self, vr: u32) -> Result<f64, CouplingError> {
         let mut value = [f64::NAN];
-        self.instance.get_real(&[vr], &mut value).map_err(|e| tank_error(format!("fmi2GetReal: {e}")))?;
+        self.instance.get_real(&[vr], &mut value).map_err(tank_error)?;
         Ok(value[0])
     }
 }
@@ -127,7 +119,7 @@ fn value_reference(import: &Fmi2Import, name: &str) -> Result<u32, CouplingError
         .map_err(|e| tank_error(format!("{name}: {e}")))
 }
 
-fn set_parameter(import: &Fmi2Import, instance: &mut InstanceCS, name: &str, value: f64) -> Result<(), CouplingError> {
+fn set_parameter(import: &Fmi2Import, instance: &mut Slave, name: &str, value: f64) -> Result<(), CouplingError> {
     let variable = import
         .model_description()
         .model_variable_by_name(name)
@@ -140,7 +132,7 @@ fn set_parameter(import: &Fmi2Import, instance: &mut InstanceCS, name: &str, val
             return Err(tank_error(format!("--param {name}: only Real and Integer variables take a number")));
         }
     };
-    set.map(|_| ()).map_err(|e| tank_error(format!("setting {name} = {value}: {e}")))
+    set.map_err(|e| tank_error(format!("setting {name} = {value}: {e}")))
 }
 
 impl CoupledTank for FmuTank {
@@ -148,15 +140,20 @@ impl CoupledTank for FmuTank {
         RECORDED_OUTPUTS.iter().map(|s| s.to_string()).collect()
     }
 
-    fn set_acceleration(&mut self, acceleration: f64) -> Result<(), CouplingError> {
-        self.instance
-            .set_real(&[self.acceleration], &[acceleration])
-            .map(|_| ())
-            .map_err(|e| tank_error(format!("fmi2SetReal(tank.acceleration.x): {e}")))
+    fn set_acceleration(&mut self, acceleration: f64, rate: f64) -> Result<(), CouplingError> {
+        let vr = [self.acceleration];
+        self.instance.set_real(&vr, &[acceleration]).map_err(|e| tank_error(format!("{e} (tank.acceleration.x)")))?;
+        // A held input needs no call: the FMU drops the rates after each step.
+        if rate != 0.0 {
+            self.instance
+                .set_input_rates(&vr, &[rate])
+                .map_err(|e| tank_error(format!("{e} (tank.acceleration.x)")))?;
+        }
+        Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), CouplingError> {
-        self.instance.do_step(t, h, true).map(|_| ()).map_err(|e| tank_error(format!("fmi2DoStep at t = {t} s: {e}")))
+        self.instance.do_step(t, h).map_err(|e| tank_error(format!("{e} at t = {t} s")))
     }
 
     fn force(&mut self) -> Result<f64, CouplingError> {
@@ -165,29 +162,15 @@ impl CoupledTank for FmuTank {
 
     fn outputs(&mut self) -> Result<Vec<f64>, CouplingError> {
         let mut values = vec![f64::NAN; self.outputs.len()];
-        self.instance.get_real(&self.outputs, &mut values).map_err(|e| tank_error(format!("fmi2GetReal: {e}")))?;
+        self.instance.get_real(&self.outputs, &mut values).map_err(tank_error)?;
         Ok(values)
     }
 
     fn save_state(&mut self) -> Result<(), CouplingError> {
-        // fmi2GetFMUstate allocates on the first call and overwrites that state afterwards.
-        match &self.saved {
-            Some(state) => self
-                .instance
-                .update_fmu_state(state)
-                .ok()
-                .map(|_| ())
-                .map_err(|e| tank_error(format!("fmi2GetFMUstate: {e}"))),
-            None => {
-                self.saved =
-                    Some(self.instance.get_fmu_state().map_err(|e| tank_error(format!("fmi2GetFMUstate: {e}")))?);
-                Ok(())
-            }
-        }
+        self.instance.save_state().map_err(tank_error)
     }
 
     fn restore_state(&mut self) -> Result<(), CouplingError> {
-        let state = self.saved.as_ref().ok_or_else(|| tank_error("no FMU state saved to restore"))?;
-        self.instance.set_fmu_state(state).ok().map(|_| ()).map_err(|e| tank_error(format!("fmi2SetFMUstate: {e}")))
+        self.instance.restore_state().map_err(tank_error)
     }
 }

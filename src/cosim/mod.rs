@@ -3,6 +3,7 @@
 
 pub mod analysis;
 pub mod coupling;
+pub mod fmi2_slave;
 pub mod fmu_tank;
 pub mod frequency_response;
 pub mod oscillator;

@@ -334,6 +334,16 @@ pub static VARIABLES: &[Variable] = &[
             set: Some(|v, x| v.scene.numerics.threads = x as usize),
         },
     ),
+    parameter(
+        "numerics.fixed_dt",
+        34,
+        Some("s"),
+        "a fixed internal time step instead of the adaptive one (0 = adaptive), for convergence studies in the communication step: a step that divides every communication step makes the internal steps of runs at different steps the same; it is not held to the stability limits, and a step that goes unstable is refused",
+        Access::Real {
+            get: |v| v.scene.numerics.fixed_dt.unwrap_or(0.0),
+            set: Some(|v, x| v.scene.numerics.fixed_dt = (x != 0.0).then_some(x)),
+        },
+    ),
     parameter("physics.pressure", 15, NO_UNIT, "pressure gradient term", boolean!(scene.physics.pressure)),
     parameter(
         "physics.artificial_viscosity",
