@@ -4,6 +4,7 @@ use crate::scene::motion::Gravity;
 use crate::scene::{ArtificialViscosity, DensityDiffusion, LaminarOperator, Scene, SurfaceTensionModel, WallSlip};
 use crate::solver::frame::{Hold, TankFrame, TankKinematics, to_solver, to_world};
 use crate::solver::geometry;
+use crate::solver::settling::{self, Settle};
 use crate::sph::contact_angle::ContactAngle;
 use crate::sph::eos::Tait;
 use crate::sph::kernel::WendlandC2;
@@ -58,6 +59,8 @@ pub struct Config<const D: usize> {
     /// sigma / rho0 of the surface-tension model that is on, for the capillary step limit.
     pub capillarity: Option<f64>,
     pub reference_point: Vector3<f64>,
+    /// The settled start before t = 0 (eq. 80); None without one.
+    pub settle: Option<Settle>,
     /// What holds the liquid while it settles (eq. 80); None when it runs free.
     pub hold: Option<Hold>,
 }
@@ -102,6 +105,7 @@ impl<const D: usize> Config<D> {
             pairwise: resolved.pairwise,
             capillarity: Some(resolved.sigma_over_rho).filter(|&s| s > 0.0),
             reference_point: Vector3::from(scene.tank.reference_point),
+            settle: settling::plan(scene, &resolved),
             hold: None,
         }
     }

@@ -62,8 +62,8 @@ impl<const D: usize> Solver<D> {
     /// and evaluates the accelerations at t = 0.
     pub fn new(scene: &Scene, kinematics: TankKinematics) -> Result<Self, SolverError> {
         let mut solver = Self::unsettled(scene, kinematics)?;
-        if let Some(settling) = scene.resolve().settling {
-            solver.settle(scene, &settling, kinematics)?;
+        if let Some(settle) = solver.config.settle {
+            solver.settle(settle, kinematics)?;
         }
         Ok(solver)
     }

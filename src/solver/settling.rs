@@ -5,22 +5,24 @@
 //! walls and the free surface, and rings at its acoustic period for the first periods of a run.
 
 use super::{Solver, SolverError};
-use crate::scene::resolve::Settling;
+use crate::scene::resolve::Resolved;
 use crate::scene::{Motion, Scene};
 use crate::solver::frame::{Hold, TankKinematics};
 use nalgebra::SVector;
 use std::f64::consts::PI;
 
+/// How the liquid settles before t = 0: for how long, and held by what.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settle {
+    pub duration: f64,
+    pub hold: Hold,
+}
+
 impl<const D: usize> Solver<D> {
     /// Settles the liquid under the tank motion at t = 0, then restarts the clock at rest.
-    pub(super) fn settle(
-        &mut self,
-        scene: &Scene,
-        settling: &Settling,
-        kinematics: TankKinematics,
-    ) -> Result<(), SolverError> {
-        self.config.hold = Some(hold(scene, settling));
-        let settled = self.advance_to(settling.duration, &|_| kinematics);
+    pub(super) fn settle(&mut self, settle: Settle, kinematics: TankKinematics) -> Result<(), SolverError> {
+        self.config.hold = Some(settle.hold);
+        let settled = self.advance_to(settle.duration, &|_| kinematics);
         self.config.hold = None;
         settled.map_err(|e| SolverError::Settling(Box::new(e)))?;
         self.settling_steps = self.state.steps;
@@ -31,14 +33,19 @@ impl<const D: usize> Solver<D> {
     }
 }
 
-/// The drag, and the free-decay scene's first mode to hold (a level surface otherwise) under
-/// gravity and the surface tension that runs.
-fn hold(scene: &Scene, settling: &Settling) -> Hold {
+/// The settled start the scene asks for, if any: its duration and drag, and the free-decay
+/// scene's first mode to hold (a level surface otherwise) under gravity and the surface tension
+/// that runs.
+pub fn plan(scene: &Scene, resolved: &Resolved) -> Option<Settle> {
+    let settling = resolved.settling?;
     let amplitude = match scene.motion {
         Motion::FreeDecay { amplitude } => amplitude,
         _ => 0.0,
     };
     let wavenumber = PI / scene.tank.length;
-    let capillary_stiffness = scene.resolve().sigma_over_rho * wavenumber * wavenumber;
-    Hold { drag_rate: settling.drag_rate, amplitude, wavenumber, capillary_stiffness }
+    let capillary_stiffness = resolved.sigma_over_rho * wavenumber * wavenumber;
+    Some(Settle {
+        duration: settling.duration,
+        hold: Hold { drag_rate: settling.drag_rate, amplitude, wavenumber, capillary_stiffness },
+    })
 }
