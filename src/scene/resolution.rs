@@ -29,14 +29,16 @@ pub struct Rung {
     pub wall_time_per_second: (f64, f64),
 }
 
-/// docs/accuracy.md, "Millimetre tank, 2D": L/25, L/50, L/100.
+/// docs/accuracy.md, "Millimetre tank, 2D": L/25, L/50, L/100. The errors are the ladder's of
+/// 2026-12-17 (settled start, compressed lattice); the wall times are the quiet machine's of the
+/// ladder before it.
 pub const LADDER: [Rung; 3] = [
-    Rung { particles_along: 25.0, frequency_error: -0.01876, force_error: 0.01132, wall_time_per_second: (6.4, 12.8) },
-    Rung { particles_along: 50.0, frequency_error: -0.00811, force_error: 0.00491, wall_time_per_second: (36.0, 72.0) },
+    Rung { particles_along: 25.0, frequency_error: -0.01845, force_error: 0.01035, wall_time_per_second: (6.4, 12.8) },
+    Rung { particles_along: 50.0, frequency_error: -0.00825, force_error: 0.00537, wall_time_per_second: (36.0, 72.0) },
     Rung {
         particles_along: 100.0,
-        frequency_error: -0.00295,
-        force_error: 0.00226,
+        frequency_error: -0.00326,
+        force_error: 0.00272,
         wall_time_per_second: (241.0, 356.0),
     },
 ];
