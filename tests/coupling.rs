@@ -143,7 +143,8 @@ fn structure_as_heavy_as_the_liquid(fmu: &Path, tank_parameters: &[(&str, f64)],
 /// acceleration ramped from a(t) to a(t + h) (fmi2SetRealInputDerivatives) with the force at
 /// t + h, and first order with that acceleration held (the liquid's answer then lags by h / 2).
 /// Observed order p = log2(d(h) / d(h/2)), d(h) = max |x_h - x_{h/2}|, from h = 2, 1 and 0.5 ms
-/// at a mass ratio of 1 (docs/coupling.md: 1.97 and 2.00 ramped, 0.98 and 1.04 held). The
+/// at a mass ratio of 1 over 0.05 s (measured 1.97 ramped, 0.98 held; docs/coupling.md has
+/// the 0.1 s table). The
 /// internal step is fixed (numerics.fixed_dt divides every h) and the structure starts from
 /// x = 0 at speed v0, so that neither the liquid's own time step nor a jump of the input at
 /// t = 0 enters the differences.

@@ -245,8 +245,8 @@ fn explicit_step(
 /// structure's acceleration at t + h, and returns F_tank; the residual r = F_tank - F updates
 /// F += omega r. The end-of-step acceleration makes the converged step the monolithic Newmark
 /// step of structure and tank for a tank whose force follows its acceleration at once (an added
-/// mass). The liquid responds to the whole acceleration history, which `Input::Ramp` gives it
-/// to second order in h (a linear ramp from a(t) to a(t + h)) and `Input::Hold` to first.
+/// mass). The liquid responds to the whole acceleration history: each `Input` gives it to
+/// second order in h with the interface force it pairs with, and to first with the other.
 fn implicit_step(
     oscillator: &Oscillator,
     tank: &mut dyn CoupledTank,
