@@ -50,12 +50,21 @@ def fmu_file(fmu_bytes):
     return path
 
 
+# The FMU's inputs, in the order of their value references: the surge drives the first, the
+# others (the rest of the acceleration and the rotation, formulation eq. 82) stay 0.
+INPUTS = [
+    f"tank.{quantity}.{axis}"
+    for quantity in ["acceleration", "angle", "angular_velocity", "angular_acceleration"]
+    for axis in "xyz"
+]
+
+
 def surge_table(frequency, amplitude, end_time, step):
-    """tank.acceleration.x = A sin(2 pi f t) at every communication point."""
-    names = ["time", "tank.acceleration.x", "tank.acceleration.y", "tank.acceleration.z"]
+    """tank.acceleration.x = A sin(2 pi f t) at every communication point, every other input 0."""
+    names = ["time"] + INPUTS
     steps = round(end_time / step)
     times = [k * step for k in range(steps + 1)]
-    rows = [(t, amplitude * math.sin(2.0 * math.pi * frequency * t), 0.0, 0.0) for t in times]
+    rows = [(t, amplitude * math.sin(2.0 * math.pi * frequency * t)) + (0.0,) * (len(INPUTS) - 1) for t in times]
     return np.array(rows, dtype=[(n, np.float64) for n in names])
 
 

@@ -386,12 +386,94 @@ fn input_derivatives_ramp_the_input_over_one_step_only() {
 
     let mut scene = slosh::scene::Scene::default();
     scene.numerics.dx = 4e-4;
-    let at = |a: f64| TankKinematics { acceleration: nalgebra::Vector3::new(a, 0.0, 0.0) };
+    let at = |a: f64| TankKinematics::translation(nalgebra::Vector3::new(a, 0.0, 0.0));
     let mut simulation = Simulation::new(&scene, at(a0)).unwrap();
     simulation.advance_to(1e-3, &|t| at(a0 + rate * t)).unwrap();
     assert_eq!(ramped[0], simulation.diagnostics().mean.force.x);
     simulation.advance_to(2e-3, &|_| at(a0)).unwrap();
     assert_eq!(held[0], simulation.diagnostics().mean.force.x, "the derivative is cleared after its step");
+}
+
+/// The rotation inputs (eq. 82) about the pivot parameter: ramped by their derivatives they
+/// give the loads of the solver driven by the same motion, bit for bit; a restored state repeats
+/// a turning run; a 2D slice refuses a roll, discarding the step.
+#[test]
+fn rotation_inputs_turn_the_tank_about_the_pivot() {
+    use nalgebra::Vector3;
+    use slosh::run::simulation::{Simulation, TankKinematics};
+    let (angle, rate, acceleration, jerk) = (0.05, 0.5, 2.0, 300.0);
+    let fmu = Fmu::new();
+    for (name, value) in [("numerics.dx", 4e-4), ("tank.reference_point.x", 2.5e-3), ("tank.reference_point.z", -0.01)]
+    {
+        assert_eq!(fmu.set_real(name, value), fmi2OK);
+    }
+    // SAFETY: a live instance; one-element arrays.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(fmu.c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+    }
+    for (name, value) in
+        [("tank.angle.y", angle), ("tank.angular_velocity.y", rate), ("tank.angular_acceleration.y", acceleration)]
+    {
+        assert_eq!(fmu.set_real(name, value), fmi2OK);
+    }
+    // SAFETY: a live instance; one-element arrays.
+    unsafe {
+        assert_eq!(fmi2ExitInitializationMode(fmu.c), fmi2OK, "{:?}", fmu.messages());
+        assert_eq!(fmi2SetRealInputDerivatives(fmu.c, &vr("tank.angular_acceleration.y"), 1, &1, &jerk), fmi2OK);
+    }
+    assert_eq!(fmu.step(0.0, 1e-3), fmi2OK, "{:?}", fmu.messages());
+    let turned = fmu.outputs();
+
+    let mut scene = slosh::scene::Scene::default();
+    scene.numerics.dx = 4e-4;
+    scene.tank.reference_point = [2.5e-3, 0.0, -0.01];
+    let motion = |t: f64| TankKinematics {
+        angle: Vector3::new(0.0, angle, 0.0),
+        angular_velocity: Vector3::new(0.0, rate, 0.0),
+        angular_acceleration: Vector3::new(0.0, acceleration + jerk * t, 0.0),
+        ..TankKinematics::default()
+    };
+    let mut simulation = Simulation::new(&scene, motion(0.0)).unwrap();
+    simulation.advance_to(1e-3, &motion).unwrap();
+    let d = simulation.diagnostics();
+    assert_eq!(turned[0..3], [d.mean.force.x, d.mean.force.y, d.mean.force.z]);
+    assert_eq!(
+        turned[3..9],
+        [
+            d.mean.sloshing_force.x,
+            d.mean.sloshing_force.y,
+            d.mean.sloshing_force.z,
+            d.mean.moment.x,
+            d.mean.moment.y,
+            d.mean.moment.z
+        ]
+    );
+
+    let mut state: fmi2FMUstate = null_mut();
+    // SAFETY: `state` is NULL, so a new state is made.
+    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut state) }, fmi2OK);
+    let turning = |fmu: &Fmu| {
+        (1..3)
+            .map(|k| {
+                assert_eq!(fmu.set_real("tank.angular_velocity.y", rate + 0.1 * k as f64), fmi2OK);
+                assert_eq!(fmu.step(k as f64 * 1e-3, 1e-3), fmi2OK);
+                fmu.outputs()
+            })
+            .collect::<Vec<_>>()
+    };
+    let first = turning(&fmu);
+    // SAFETY: a state of this instance, freed once.
+    unsafe {
+        assert_eq!(fmi2SetFMUstate(fmu.c, state), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(fmu.c, &mut state), fmi2OK);
+    }
+    assert_eq!(fmu.get_real("tank.angular_velocity.y"), rate, "the state holds the inputs");
+    assert_eq!(turning(&fmu), first);
+
+    assert_eq!(fmu.set_real("tank.angle.x", 0.1), fmi2OK);
+    assert_eq!(fmu.step(3e-3, 1e-3), fmi2Discard);
+    assert!(fmu.logged("a 2D slice turns about y only, but angle.x = 0.1"), "{:?}", fmu.messages());
 }
 
 /// numerics.resolution = 0 (draft) sets dx = tank.length / 25 at initialisation, which

@@ -30,7 +30,7 @@ fn an_acceleration_that_would_stall_the_run_is_refused_naming_the_limit() {
     let mut solver = Solver::<2>::new(&scene, TankKinematics::default()).unwrap();
     solver.advance_to(1e-3, &|_| TankKinematics::default()).unwrap();
     let before = solver.state().clone();
-    let absurd = |_: f64| TankKinematics { acceleration: Vector3::new(1e12, 0.0, 0.0) };
+    let absurd = |_: f64| TankKinematics::translation(Vector3::new(1e12, 0.0, 0.0));
     let error = solver.advance_to(2e-3, &absurd).unwrap_err();
     let SolverError::Unstable { time, reason } = &error else { panic!("expected a refusal, got {error}") };
     assert!(

@@ -32,6 +32,12 @@ fn least_squares<const N: usize>(
     Some((c, residual))
 }
 
+/// The straight line v ~ c + s x through the points by least squares: (c, s); NaN when the
+/// points do not fix it.
+pub fn line_fit(x: &[f64], v: &[f64]) -> (f64, f64) {
+    least_squares(x, v, |xi| nalgebra::Vector2::new(1.0, xi)).map_or((f64::NAN, f64::NAN), |(c, _)| (c[0], c[1]))
+}
+
 /// Minimiser of a unimodal f on [lo, hi] by golden-section search.
 fn golden(mut lo: f64, mut hi: f64, f: impl Fn(f64) -> f64) -> f64 {
     let r = 0.5 * (5f64.sqrt() - 1.0);

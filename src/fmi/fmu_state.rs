@@ -1,6 +1,7 @@
 //! A saved FMU state (fmi2GetFMUstate) and its byte form (fmi2SerializeFMUstate).
 
 use super::GUID;
+use super::variables::Inputs;
 use crate::run::simulation::Snapshot;
 use serde::{Deserialize, Serialize};
 
@@ -13,7 +14,8 @@ pub struct FmuState {
     /// The scene as TOML, whose numbers round-trip exactly.
     pub scene: String,
     pub vtk_folder: String,
-    pub acceleration: [f64; 3],
+    /// The inputs' values (variables::INPUTS).
+    pub inputs: Inputs,
     pub start_time: f64,
     pub stop_time: Option<f64>,
     pub snapshot: Snapshot,

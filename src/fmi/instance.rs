@@ -416,7 +416,7 @@ impl Instance {
             guid: GUID.to_owned(),
             scene: values.scene.to_toml_string(),
             vtk_folder: values.vtk_folder.clone(),
-            acceleration: values.acceleration,
+            inputs: values.inputs,
             start_time: run.start_time,
             stop_time: run.stop_time,
             snapshot: run.model.snapshot(),
@@ -430,9 +430,7 @@ impl Instance {
         if let Err(status) = self.allowed(FUNCTION, INITIALIZED) {
             return status;
         }
-        if let Err(reason) =
-            self.run.model.restore(&state.scene, &state.vtk_folder, state.acceleration, &state.snapshot)
-        {
+        if let Err(reason) = self.run.model.restore(&state.scene, &state.vtk_folder, state.inputs, &state.snapshot) {
             return self.error(&format!("{FUNCTION}: {reason}"));
         }
         let run = &mut self.run;

@@ -1,7 +1,7 @@
 //! SloshingTank, the model: what the FMU does at initialisation, per communication step and
 //! when a state is saved or restored. The generic FMI state machine around it is `instance`.
 
-use super::variables::{self, Values};
+use super::variables::{self, INPUTS, Inputs, Values};
 use crate::run::output;
 use crate::run::simulation::{Simulation, Snapshot, SolverError, TankKinematics};
 use crate::scene::{Scene, SceneError};
@@ -18,7 +18,7 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 pub struct SloshingTank {
     pub values: Values,
     /// d(input)/dt over the coming step, from fmi2SetRealInputDerivatives.
-    pub input_derivatives: [f64; 3],
+    pub input_derivatives: Inputs,
     simulation: Option<Simulation>,
     /// The particle snapshots written, by index k (at t = k * output.vtk_interval): the time
     /// collection particles.pvd lists them.
@@ -32,8 +32,7 @@ impl SloshingTank {
         self.values.scene.apply_resolution();
         let scene = &self.values.scene;
         scene.validate().map_err(|e| format!("invalid parameter {}", describe_scene_error(&e)))?;
-        let kinematics = TankKinematics { acceleration: Vector3::from(self.values.acceleration) };
-        let simulation = Simulation::new(scene, kinematics).map_err(|e| e.to_string())?;
+        let simulation = Simulation::new(scene, kinematics(&self.values.inputs)).map_err(|e| e.to_string())?;
         let (fluid, walls) = simulation.particle_count();
         let mut log = vec![format!("{fluid} fluid and {walls} wall particles, c0 = {} m/s", simulation.sound_speed())];
         log.extend(scene.report());
@@ -57,13 +56,12 @@ impl SloshingTank {
     /// sound; the outputs are those of the last good state either way.
     pub fn step(&mut self, t_end: f64, start_time: f64) -> (String, Result<(), SolverError>) {
         let simulation = self.simulation.as_mut().expect("a simulation exists from ExitInitializationMode on");
-        let (a0, rate, t0) =
-            (Vector3::from(self.values.acceleration), Vector3::from(self.input_derivatives), simulation.time());
-        let kinematics = move |s: f64| TankKinematics { acceleration: a0 + rate * (s - t0) };
+        let (inputs, rate, t0) = (self.values.inputs, self.input_derivatives, simulation.time());
+        let ramped = move |s: f64| kinematics(&std::array::from_fn(|k| inputs[k] + rate[k] * (s - t0)));
         let steps_before = simulation.steps();
-        let result = simulation.advance_to(t_end, &kinematics);
+        let result = simulation.advance_to(t_end, &ramped);
         let d = simulation.diagnostics();
-        self.input_derivatives = [0.0; 3];
+        self.input_derivatives = [0.0; INPUTS];
         let line = format!(
             "step to t = {} s: {} internal steps (total {}), last dt = {:.3e} s ({}), max |rho/rho0 - 1| = {:.2e}",
             start_time + simulation.time(),
@@ -109,7 +107,7 @@ impl SloshingTank {
         &mut self,
         scene_toml: &str,
         vtk_folder: &str,
-        acceleration: [f64; 3],
+        inputs: Inputs,
         snapshot: &Snapshot,
     ) -> Result<(), String> {
         let scene = Scene::from_toml_str(scene_toml).map_err(|e| format!("the saved parameters are invalid: {e}"))?;
@@ -119,13 +117,25 @@ impl SloshingTank {
         let simulation = self.simulation.as_mut().expect("a simulation exists once initialized");
         simulation.restore(snapshot).map_err(|e| e.to_string())?;
         self.values =
-            Values { scene, vtk_folder: vtk_folder.to_owned(), acceleration, outputs: Some(simulation.diagnostics()) };
-        self.input_derivatives = [0.0; 3];
+            Values { scene, vtk_folder: vtk_folder.to_owned(), inputs, outputs: Some(simulation.diagnostics()) };
+        self.input_derivatives = [0.0; INPUTS];
         // the snapshots after the restored time belong to the abandoned run: written again as
         // the run goes on
         let time = simulation.time();
         self.snapshots.retain(|_, &mut t| t <= time * (1.0 + TIME_TOLERANCE));
         Ok(())
+    }
+}
+
+/// The tank's motion from the inputs' values, in the table's order: acceleration, angle, angular
+/// velocity, angular acceleration.
+fn kinematics(inputs: &Inputs) -> TankKinematics {
+    let vector = |k: usize| Vector3::new(inputs[k], inputs[k + 1], inputs[k + 2]);
+    TankKinematics {
+        acceleration: vector(0),
+        angle: vector(3),
+        angular_velocity: vector(6),
+        angular_acceleration: vector(9),
     }
 }
 

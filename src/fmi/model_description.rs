@@ -5,18 +5,21 @@ use super::variables::{Causality, VARIABLES, Variability, Variable};
 use super::{GUID, LOG_CATEGORIES, MODEL_IDENTIFIER};
 use std::fmt::Write;
 
-/// Each unit the table uses, with its SI base-unit exponents (kg, m, s).
-const UNITS: &[(&str, i32, i32, i32)] = &[
-    ("m", 0, 1, 0),
-    ("s", 0, 0, 1),
-    ("m/s", 0, 1, -1),
-    ("m/s2", 0, 1, -2),
-    ("m2/s", 0, 2, -1),
-    ("kg/m3", 1, -3, 0),
-    ("N", 1, 1, -2),
-    ("N/m", 1, 0, -2),
-    ("N.m", 1, 2, -2),
-    ("J", 1, 2, -2),
+/// Each unit the table uses, with its SI base-unit exponents (kg, m, s, rad).
+const UNITS: &[(&str, [i32; 4])] = &[
+    ("m", [0, 1, 0, 0]),
+    ("s", [0, 0, 1, 0]),
+    ("m/s", [0, 1, -1, 0]),
+    ("m/s2", [0, 1, -2, 0]),
+    ("m2/s", [0, 2, -1, 0]),
+    ("kg/m3", [1, -3, 0, 0]),
+    ("N", [1, 1, -2, 0]),
+    ("N/m", [1, 0, -2, 0]),
+    ("N.m", [1, 2, -2, 0]),
+    ("J", [1, 2, -2, 0]),
+    ("rad", [0, 0, 0, 1]),
+    ("rad/s", [0, 0, -1, 1]),
+    ("rad/s2", [0, 0, -2, 1]),
 ];
 
 pub fn model_description() -> String {
@@ -51,9 +54,9 @@ pub fn model_description() -> String {
 
 fn unit_definitions(xml: &mut String) {
     xml.push_str("  <UnitDefinitions>\n");
-    for (name, kg, m, s) in UNITS {
+    for (name, exponents) in UNITS {
         let mut base = String::new();
-        for (attribute, exponent) in [("kg", kg), ("m", m), ("s", s)] {
+        for (attribute, exponent) in ["kg", "m", "s", "rad"].into_iter().zip(exponents) {
             if *exponent != 0 {
                 let _ = write!(base, " {attribute}=\"{exponent}\"");
             }

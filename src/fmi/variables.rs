@@ -12,8 +12,9 @@ pub struct Values {
     pub scene: Scene,
     /// Folder for particle snapshots; empty = none.
     pub vtk_folder: String,
-    /// Tank acceleration a_x, a_y, a_z [m/s^2].
-    pub acceleration: [f64; 3],
+    /// The inputs in the order of their value references (100-111): the tank's acceleration,
+    /// attitude angles, angular velocity and angular acceleration, each x, y, z (tank axes).
+    pub inputs: Inputs,
     /// None until the simulation is built at ExitInitializationMode.
     pub outputs: Option<Diagnostics>,
 }
@@ -41,6 +42,12 @@ impl Values {
         self.outputs.as_ref().map_or(0.0, read)
     }
 }
+
+/// How many Real inputs the FMU has.
+pub const INPUTS: usize = 12;
+
+/// The inputs' values, in the order of the table's input rows.
+pub type Inputs = [f64; INPUTS];
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
@@ -254,6 +261,30 @@ pub static VARIABLES: &[Variable] = &[
         real!(scene.tank.width),
     ),
     parameter("tank.height", 4, M, "inner height along z", real!(scene.tank.height)),
+    Variable {
+        scene_field: Some("tank.reference_point"),
+        ..parameter(
+            "tank.reference_point.x",
+            35,
+            M,
+            "the pivot, x (tank axes, from the inner corner x = 0): the point whose acceleration tank.acceleration gives, about which the tank turns and moment is taken",
+            real!(scene.tank.reference_point[0]),
+        )
+    },
+    Variable {
+        scene_field: Some("tank.reference_point"),
+        ..parameter("tank.reference_point.y", 36, M, "the pivot, y (tank axes)", real!(scene.tank.reference_point[1]))
+    },
+    Variable {
+        scene_field: Some("tank.reference_point"),
+        ..parameter(
+            "tank.reference_point.z",
+            37,
+            M,
+            "the pivot, z (tank axes, up from the floor z = 0)",
+            real!(scene.tank.reference_point[2]),
+        )
+    },
     parameter("fill.height", 5, M, "still liquid depth", real!(scene.fill.height)),
     parameter("fluid.density", 6, Some("kg/m3"), "liquid density rho0", real!(scene.fluid.density)),
     parameter("fluid.viscosity", 7, Some("m2/s"), "kinematic viscosity nu", real!(scene.fluid.viscosity)),
@@ -479,15 +510,72 @@ pub static VARIABLES: &[Variable] = &[
         "settle the liquid at initialisation so that it starts at rest in hydrostatic equilibrium (formulation eq. 80; one first-mode period under a drag, then the clock starts at 0): 0 off, 1 on, 2 auto (on for a layer in a walled tank under gravity on from the start)",
         switch!(scene.numerics.settle),
     ),
-    input("tank.acceleration.x", 100, "m/s2", "tank acceleration along x (tank axes)", real!(acceleration[0])),
+    input(
+        "tank.acceleration.x",
+        100,
+        "m/s2",
+        "acceleration of the tank's reference point (the pivot, tank.reference_point) relative to an inertial frame, along x (tank axes)",
+        real!(inputs[0]),
+    ),
     input(
         "tank.acceleration.y",
         101,
         "m/s2",
-        "tank acceleration along y (tank axes; no effect in 2D)",
-        real!(acceleration[1]),
+        "acceleration of the reference point along y (tank axes; no effect in 2D)",
+        real!(inputs[1]),
     ),
-    input("tank.acceleration.z", 102, "m/s2", "tank acceleration along z, up (tank axes)", real!(acceleration[2])),
+    input(
+        "tank.acceleration.z",
+        102,
+        "m/s2",
+        "acceleration of the reference point along z, up (tank axes)",
+        real!(inputs[2]),
+    ),
+    input(
+        "tank.angle.x",
+        103,
+        "rad",
+        "roll: the tank's attitude angle about its x axis; tank to world R = Rz(angle.z) Ry(angle.y) Rx(angle.x), which turns gravity into tank axes (must be 0 in 2D)",
+        real!(inputs[3]),
+    ),
+    input(
+        "tank.angle.y",
+        104,
+        "rad",
+        "pitch: the attitude angle about y; positive lowers the +x end (gravity in tank axes g (sin, 0, -cos))",
+        real!(inputs[4]),
+    ),
+    input("tank.angle.z", 105, "rad", "yaw: the attitude angle about z (must be 0 in 2D)", real!(inputs[5])),
+    input(
+        "tank.angular_velocity.x",
+        106,
+        "rad/s",
+        "angular velocity of the tank about x (tank axes, about the pivot; must be 0 in 2D)",
+        real!(inputs[6]),
+    ),
+    input("tank.angular_velocity.y", 107, "rad/s", "angular velocity about y (tank axes)", real!(inputs[7])),
+    input(
+        "tank.angular_velocity.z",
+        108,
+        "rad/s",
+        "angular velocity about z (tank axes; must be 0 in 2D)",
+        real!(inputs[8]),
+    ),
+    input(
+        "tank.angular_acceleration.x",
+        109,
+        "rad/s2",
+        "angular acceleration of the tank about x (tank axes; must be 0 in 2D)",
+        real!(inputs[9]),
+    ),
+    input("tank.angular_acceleration.y", 110, "rad/s2", "angular acceleration about y (tank axes)", real!(inputs[10])),
+    input(
+        "tank.angular_acceleration.z",
+        111,
+        "rad/s2",
+        "angular acceleration about z (tank axes; must be 0 in 2D)",
+        real!(inputs[11]),
+    ),
     output(
         "force.x",
         200,
@@ -513,7 +601,7 @@ pub static VARIABLES: &[Variable] = &[
         "sloshing_force.x",
         203,
         Some("N"),
-        "force.x minus that of the liquid frozen rigid, m (g - a), mean over the last communication step",
+        "force.x minus that of the liquid frozen rigid at its centre of mass at t = 0, m (g - a_c) (formulation eq. 82), mean over the last communication step",
         real_output!(mean.sloshing_force.x),
     ),
     output(
@@ -534,21 +622,21 @@ pub static VARIABLES: &[Variable] = &[
         "moment.x",
         206,
         Some("N.m"),
-        "moment of the liquid's force about the tank origin, x, mean over the last communication step",
+        "moment of the liquid's force about the pivot tank.reference_point, x (tank axes), mean over the last communication step",
         real_output!(mean.moment.x),
     ),
     output(
         "moment.y",
         207,
         Some("N.m"),
-        "moment of the liquid's force about the tank origin, y",
+        "moment of the liquid's force about the pivot, y",
         real_output!(mean.moment.y),
     ),
     output(
         "moment.z",
         208,
         Some("N.m"),
-        "moment of the liquid's force about the tank origin, z",
+        "moment of the liquid's force about the pivot, z",
         real_output!(mean.moment.z),
     ),
     output(
@@ -687,6 +775,48 @@ pub static VARIABLES: &[Variable] = &[
     output("moment_instant.x", 231, Some("N.m"), "moment.x at the communication point", real_output!(instant.moment.x)),
     output("moment_instant.y", 232, Some("N.m"), "moment.y at the communication point", real_output!(instant.moment.y)),
     output("moment_instant.z", 233, Some("N.m"), "moment.z at the communication point", real_output!(instant.moment.z)),
+    output(
+        "sloshing_moment.x",
+        234,
+        Some("N.m"),
+        "moment.x minus that of the liquid frozen rigid as it stood at t = 0, m r_c x (g - a) - I dw/dt - w x (I w) about the pivot (formulation eq. 82), mean over the last communication step",
+        real_output!(mean.sloshing_moment.x),
+    ),
+    output(
+        "sloshing_moment.y",
+        235,
+        Some("N.m"),
+        "moment.y minus that of the liquid frozen rigid",
+        real_output!(mean.sloshing_moment.y),
+    ),
+    output(
+        "sloshing_moment.z",
+        236,
+        Some("N.m"),
+        "moment.z minus that of the liquid frozen rigid",
+        real_output!(mean.sloshing_moment.z),
+    ),
+    output(
+        "sloshing_moment_instant.x",
+        237,
+        Some("N.m"),
+        "sloshing_moment.x at the communication point",
+        real_output!(instant.sloshing_moment.x),
+    ),
+    output(
+        "sloshing_moment_instant.y",
+        238,
+        Some("N.m"),
+        "sloshing_moment.y at the communication point",
+        real_output!(instant.sloshing_moment.y),
+    ),
+    output(
+        "sloshing_moment_instant.z",
+        239,
+        Some("N.m"),
+        "sloshing_moment.z at the communication point",
+        real_output!(instant.sloshing_moment.z),
+    ),
 ];
 
 pub fn by_value_reference(value_reference: u32) -> Option<&'static Variable> {

@@ -6,7 +6,7 @@ use crate::solver::Solver;
 use crate::solver::budget::Terms;
 use crate::solver::frame::to_solver;
 use crate::solver::geometry;
-use crate::solver::state::Loads;
+use crate::solver::state::{Loads, Rigid};
 use crate::sph::eos::Tait;
 use crate::sph::kernel::WendlandC2;
 use crate::sph::neighbours::CellGrid;
@@ -18,10 +18,13 @@ use nalgebra::{SVector, Vector3};
 pub struct TankLoads {
     /// Total force of the liquid on the tank [N].
     pub force: Vector3<f64>,
-    /// Total force minus that of the same liquid frozen rigid, m_liquid (g - a_tank) [N].
+    /// Total force minus that of the same liquid frozen rigid at its centre of mass at t = 0,
+    /// m_liquid (g - a_c) (eq. 82) [N].
     pub sloshing_force: Vector3<f64>,
-    /// Moment of the liquid's force about `tank.reference_point` [N m].
+    /// Moment of the liquid's force about the pivot `tank.reference_point` [N m].
     pub moment: Vector3<f64>,
+    /// Moment minus that of the same liquid frozen rigid as it stood at t = 0 (eq. 82) [N m].
+    pub sloshing_moment: Vector3<f64>,
 }
 
 /// One output row. Forces and moments act on the tank, world axes; in 2D every extensive
@@ -91,17 +94,18 @@ impl Observer {
         let s = self.extent_factor;
         let mass: f64 = fluid.clone().map(|i| p.mass[i]).sum();
         let kinetic: f64 = fluid.clone().map(|i| 0.5 * p.mass[i] * p.velocity[i].norm_squared()).sum();
-        let g: SVector<f64, D> = to_solver(&config.gravity.full);
+        let g: SVector<f64, D> = to_solver(&state.kinematics.to_tank_axes(&config.gravity.full));
         let potential: f64 = fluid.clone().map(|i| -p.mass[i] * g.dot(&p.position[i])).sum();
         let rho0 = config.eos.rho0;
         let max_dev = fluid.clone().map(|i| (p.density[i] / rho0 - 1.0).abs()).fold(0.0, f64::max);
         let max_velocity = fluid.clone().map(|i| p.velocity[i].norm()).fold(0.0, f64::max);
-        let instant = (state.loads, config.rigid_acceleration(&state.kinematics, state.time));
+        let instant = (state.loads, config.rigid(&state.kinematics, state.time, &state.frozen));
         let mean = state.impulse.mean(state.time, instant);
-        let tank_loads = |(loads, rigid): (Loads, Vector3<f64>)| TankLoads {
+        let tank_loads = |(loads, rigid): (Loads, Rigid)| TankLoads {
             force: loads.force * s,
-            sloshing_force: (loads.force - rigid * mass) * s,
+            sloshing_force: (loads.force - rigid.acceleration * mass) * s,
             moment: loads.moment * s,
+            sloshing_moment: (loads.moment - rigid.moment) * s,
         };
         Diagnostics {
             time: state.time,

@@ -11,7 +11,16 @@ use vtkio::model::{Attribute, Attributes, ByteOrder, DataArray, DataSet, PolyDat
 /// Column names of timeseries.csv, in order (documented in the README).
 pub fn csv_header(probes: usize) -> String {
     let mut cols: Vec<String> = ["time"].iter().map(|s| s.to_string()).collect();
-    for name in ["force", "sloshing_force", "moment", "force_instant", "sloshing_force_instant", "moment_instant"] {
+    for name in [
+        "force",
+        "sloshing_force",
+        "moment",
+        "sloshing_moment",
+        "force_instant",
+        "sloshing_force_instant",
+        "moment_instant",
+        "sloshing_moment_instant",
+    ] {
         cols.extend(["x", "y", "z"].iter().map(|a| format!("{name}_{a}")));
     }
     cols.extend(["fluid_mass", "kinetic_energy", "potential_energy"].iter().map(|s| s.to_string()));
@@ -41,7 +50,16 @@ pub fn csv_header(probes: usize) -> String {
 pub fn csv_row(d: &Diagnostics) -> String {
     let mut cols: Vec<String> = vec![format!("{:e}", d.time)];
     let (mean, instant) = (&d.mean, &d.instant);
-    for v in [mean.force, mean.sloshing_force, mean.moment, instant.force, instant.sloshing_force, instant.moment] {
+    for v in [
+        mean.force,
+        mean.sloshing_force,
+        mean.moment,
+        mean.sloshing_moment,
+        instant.force,
+        instant.sloshing_force,
+        instant.moment,
+        instant.sloshing_moment,
+    ] {
         cols.extend(v.iter().map(|c| format!("{c:e}")));
     }
     cols.extend([d.fluid_mass, d.kinetic_energy, d.potential_energy].iter().map(|c| format!("{c:e}")));

@@ -21,7 +21,7 @@ pub enum RunError {
 
 /// Tank kinematics of the scene's prescribed motion.
 pub fn prescribed(scene: &Scene) -> impl Fn(f64) -> TankKinematics + '_ {
-    move |t| TankKinematics { acceleration: motion::tank_acceleration(&scene.motion, t) }
+    move |t| TankKinematics::translation(motion::tank_acceleration(&scene.motion, t))
 }
 
 /// Output times k * interval up to end_time, computed without accumulating round-off.

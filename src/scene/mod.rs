@@ -51,7 +51,8 @@ pub struct Tank {
     /// Breadth in 3D; in 2D the out-of-plane width that turns per-width forces into forces.
     pub width: f64,
     pub height: f64,
-    /// Point of the tank frame about which the moment is reported [m].
+    /// The pivot, tank axes [m]: the point whose acceleration the motion gives, about which the
+    /// tank turns and the moment is reported.
     pub reference_point: [f64; 3],
     /// Periodic along x instead of side walls (channel flows).
     pub periodic_x: bool,

@@ -28,6 +28,9 @@ impl Scene {
         self.check("tank.width", self.tank.width)?;
         self.check("tank.height", self.tank.height)?;
         self.check("fill.height", self.fill.height)?;
+        if self.tank.reference_point.iter().any(|x| !x.is_finite()) {
+            return Err(invalid("tank.reference_point", format!("{:?}", self.tank.reference_point), "must be finite"));
+        }
         if let Some(c) = self.fill.column_length {
             self.check("fill.column_length", c)?;
         }

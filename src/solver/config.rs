@@ -5,6 +5,7 @@ use crate::scene::{ArtificialViscosity, DensityDiffusion, LaminarOperator, Scene
 use crate::solver::frame::{Hold, TankFrame, TankKinematics, to_solver, to_world};
 use crate::solver::geometry;
 use crate::solver::settling::{self, Settle};
+use crate::solver::state::{Frozen, Rigid};
 use crate::sph::contact_angle::ContactAngle;
 use crate::sph::eos::Tait;
 use crate::sph::kernel::WendlandC2;
@@ -115,17 +116,27 @@ impl<const D: usize> Config<D> {
         self.density_diffusion == DensityDiffusion::Renormalised || self.reconstructed_viscosity
     }
 
-    /// g - a_tank at time t, world axes: the acceleration under which the same liquid frozen
-    /// rigid would press on the tank (the rigid part of the sloshing force).
-    pub fn rigid_acceleration(&self, kinematics: &TankKinematics, t: f64) -> Vector3<f64> {
-        to_world(&(to_solver::<D>(&self.gravity.at(t)) - to_solver::<D>(&kinematics.acceleration)))
+    /// What the liquid `frozen` rigid would feel and give at time t (the rigid part of the
+    /// sloshing loads, eqs. 66 and 82): g - a at its centre, and its moment about the pivot,
+    /// m r_c x (g - a_p) - I dw/dt - w x (I w), in the solver's plane.
+    pub fn rigid(&self, kinematics: &TankKinematics, t: f64, frozen: &Frozen) -> Rigid {
+        let in_plane = |v: &Vector3<f64>| to_world(&to_solver::<D>(v));
+        let gravity = in_plane(&kinematics.to_tank_axes(&self.gravity.at(t)));
+        let arm = frozen.centre - self.reference_point;
+        let acceleration = gravity - in_plane(&kinematics.point_acceleration(&arm));
+        let mut moment = arm.cross(&(gravity - in_plane(&kinematics.acceleration))) * frozen.mass;
+        if kinematics.rotates() {
+            let (w, inertia) = (&kinematics.angular_velocity, &frozen.inertia);
+            moment -= inertia * kinematics.angular_acceleration + w.cross(&(inertia * w));
+        }
+        Rigid { acceleration, moment }
     }
 
     /// The body forces of the tank frame at time t (none with `physics.body_force` off).
     pub fn frame(&self, kinematics: &TankKinematics, t: f64) -> TankFrame<D> {
         let gravity = if self.body_force { self.gravity.at(t) } else { Vector3::zeros() };
         let kinematics = if self.body_force { *kinematics } else { TankKinematics::default() };
-        TankFrame::new(&gravity, &kinematics).held(self.hold)
+        TankFrame::new(&gravity, &kinematics, &self.reference_point).held(self.hold)
     }
 }
 

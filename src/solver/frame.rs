@@ -2,11 +2,13 @@
 //! fictitious forces of the moving frame are formed.
 //!
 //! In 2D the solver works in the vertical x-z plane: solver axis 0 is x, axis 1 is z.
-//! Translation gives the uniform term -a_tank. Rotation (angular velocity w, acceleration dw/dt)
-//! will add -dw/dt x r - w x (w x r) - 2 w x v here, per particle, which is why
-//! `body_acceleration` takes the particle's position and velocity.
+//! Everything here is in tank axes (docs/formulation.md eq. 82): gravity is rotated into them by
+//! the tank's attitude, translation gives the uniform term -a, and rotation (angular velocity w,
+//! acceleration dw/dt about the pivot `tank.reference_point`) adds the Euler, centrifugal and
+//! Coriolis terms per particle, which is why `body_acceleration` takes the particle's position
+//! and velocity.
 
-use nalgebra::{SVector, Vector3};
+use nalgebra::{Rotation3, SVector, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// World axes that the solver's axes map to.
@@ -33,11 +35,82 @@ pub const fn vertical_axis<const D: usize>() -> usize {
     D - 1
 }
 
-/// Motion of the tank relative to an inertial frame at one instant.
+/// Motion of the tank relative to an inertial frame at one instant (eq. 82). The vectors are in
+/// tank axes, as an accelerometer and a gyroscope fixed to the tank read them.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct TankKinematics {
-    /// Translational acceleration of the tank [m/s^2], world axes.
+    /// Acceleration of the reference point (the pivot) relative to an inertial frame [m/s^2].
     pub acceleration: Vector3<f64>,
+    /// The tank's attitude: roll, pitch and yaw angles about its x, y and z axes [rad], tank to
+    /// world R = Rz(yaw) Ry(pitch) Rx(roll). It turns gravity into the tank's axes.
+    pub angle: Vector3<f64>,
+    /// Angular velocity w [rad/s].
+    pub angular_velocity: Vector3<f64>,
+    /// Angular acceleration dw/dt [rad/s^2].
+    pub angular_acceleration: Vector3<f64>,
+}
+
+impl TankKinematics {
+    /// A translation alone.
+    pub fn translation(acceleration: Vector3<f64>) -> Self {
+        Self { acceleration, ..Self::default() }
+    }
+
+    /// Whether the tank turns at this instant (its rate or acceleration is not zero).
+    pub fn rotates(&self) -> bool {
+        self.angular_velocity != Vector3::zeros() || self.angular_acceleration != Vector3::zeros()
+    }
+
+    /// A world vector in tank axes, R^T v; exactly v at zero angles.
+    pub fn to_tank_axes(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        if self.angle == Vector3::zeros() {
+            return *v;
+        }
+        let (roll, pitch, yaw) = (self.angle.x, self.angle.y, self.angle.z);
+        Rotation3::from_euler_angles(roll, pitch, yaw).inverse() * v
+    }
+
+    /// The components a 2D slice cannot take, rotation out of its x-z plane: roll, yaw and
+    /// their rates; None when there are none.
+    pub fn out_of_plane(&self) -> Option<String> {
+        let components = [
+            ("angle.x", self.angle.x),
+            ("angle.z", self.angle.z),
+            ("angular_velocity.x", self.angular_velocity.x),
+            ("angular_velocity.z", self.angular_velocity.z),
+            ("angular_acceleration.x", self.angular_acceleration.x),
+            ("angular_acceleration.z", self.angular_acceleration.z),
+        ];
+        let named: Vec<String> =
+            components.iter().filter(|(_, v)| *v != 0.0).map(|(name, v)| format!("{name} = {v}")).collect();
+        (!named.is_empty()).then(|| named.join(", "))
+    }
+
+    /// The acceleration, relative to an inertial frame, of a point fixed in the tank at `arm`
+    /// from the pivot: a + dw/dt x r + w x (w x r).
+    pub fn point_acceleration(&self, arm: &Vector3<f64>) -> Vector3<f64> {
+        if !self.rotates() {
+            return self.acceleration;
+        }
+        let w = &self.angular_velocity;
+        self.acceleration + self.angular_acceleration.cross(arm) + w.cross(&w.cross(arm))
+    }
+}
+
+/// The rotation of the tank frame: rate, acceleration and the pivot they turn about.
+#[derive(Clone, Copy, Debug)]
+struct Rotation<const D: usize> {
+    angular_velocity: Vector3<f64>,
+    angular_acceleration: Vector3<f64>,
+    pivot: Vector3<f64>,
+}
+
+impl<const D: usize> Rotation<D> {
+    /// Euler, centrifugal and Coriolis terms at a particle: -dw/dt x r - w x (w x r) - 2 w x u.
+    fn fictitious(&self, position: &SVector<f64, D>, velocity: &SVector<f64, D>) -> SVector<f64, D> {
+        let (w, r, u) = (&self.angular_velocity, to_world(position) - self.pivot, to_world(velocity));
+        to_solver(&-(self.angular_acceleration.cross(&r) + w.cross(&w.cross(&r)) + 2.0 * w.cross(&u)))
+    }
 }
 
 /// What holds the liquid while it settles before t = 0 (docs/formulation.md eq. 80): a drag,
@@ -60,12 +133,25 @@ pub struct Hold {
 pub struct TankFrame<const D: usize> {
     gravity: SVector<f64, D>,
     translation: SVector<f64, D>,
+    rotation: Option<Rotation<D>>,
     hold: Option<Hold>,
 }
 
 impl<const D: usize> TankFrame<D> {
-    pub fn new(gravity: &Vector3<f64>, kinematics: &TankKinematics) -> Self {
-        Self { gravity: to_solver(gravity), translation: to_solver(&kinematics.acceleration), hold: None }
+    /// The frame of a tank moving by `kinematics` and turning about `pivot` (tank axes), under
+    /// `gravity` given in world axes.
+    pub fn new(gravity: &Vector3<f64>, kinematics: &TankKinematics, pivot: &Vector3<f64>) -> Self {
+        let rotation = kinematics.rotates().then_some(Rotation {
+            angular_velocity: kinematics.angular_velocity,
+            angular_acceleration: kinematics.angular_acceleration,
+            pivot: *pivot,
+        });
+        Self {
+            gravity: to_solver(&kinematics.to_tank_axes(gravity)),
+            translation: to_solver(&kinematics.acceleration),
+            rotation,
+            hold: None,
+        }
     }
 
     /// The same frame while the liquid settles, held by `hold`.
@@ -73,16 +159,19 @@ impl<const D: usize> TankFrame<D> {
         Self { hold, ..self }
     }
 
-    /// Gravity in the solver's axes.
+    /// Gravity in the solver's (the tank's) axes.
     pub fn gravity(&self) -> SVector<f64, D> {
         self.gravity
     }
 
-    /// The fictitious acceleration of the moving frame at a particle, -a_tank; position and
-    /// velocity enter once rotation does.
+    /// The fictitious acceleration of the moving frame at a particle: -a, and when the tank
+    /// turns the Euler, centrifugal and Coriolis terms (eq. 82).
     #[inline]
-    pub fn inertial_acceleration(&self, _position: &SVector<f64, D>, _velocity: &SVector<f64, D>) -> SVector<f64, D> {
-        -self.translation
+    pub fn inertial_acceleration(&self, position: &SVector<f64, D>, velocity: &SVector<f64, D>) -> SVector<f64, D> {
+        match &self.rotation {
+            Some(rotation) => rotation.fictitious(position, velocity) - self.translation,
+            None => -self.translation,
+        }
     }
 
     /// g plus the inertial acceleration at a particle, and while it settles the hold.
@@ -122,7 +211,7 @@ mod tests {
     fn the_hold_levels_the_built_surface_and_drags() {
         let hold = Hold { drag_rate: 2.0, amplitude: 0.01, wavenumber: 3.0, capillary_stiffness: 0.5 };
         let gravity = Vector3::new(0.5, 0.0, -9.81);
-        let frame = TankFrame::<2>::new(&gravity, &TankKinematics::default()).held(Some(hold));
+        let frame = TankFrame::<2>::new(&gravity, &TankKinematics::default(), &Vector3::zeros()).held(Some(hold));
         let (x, u) = (SVector::<f64, 2>::new(0.4, 0.1), SVector::<f64, 2>::new(0.1, -0.2));
         let b = frame.body_acceleration(&x, &u);
         // the force balance of p = rho g (H + eta(x) - z) + sigma k^2 eta(x):
@@ -130,6 +219,54 @@ mod tests {
         let eta_slope = -0.01 * 3.0 * (3.0 * 0.4_f64).sin();
         assert!((b[0] - ((9.81 + 0.5) * eta_slope - 2.0 * 0.1)).abs() < 1e-15);
         assert!((b[1] - (-9.81 + 2.0 * 0.2)).abs() < 1e-15);
+    }
+
+    /// A tank pitched by theta about y: gravity (0, 0, -g) in world axes reads
+    /// (g sin theta, 0, -g cos theta) in tank axes, R = Ry(theta) tipping the +x end down.
+    #[test]
+    fn pitch_turns_gravity_towards_the_lowered_end() {
+        let theta = 0.3_f64;
+        let k = TankKinematics { angle: Vector3::new(0.0, theta, 0.0), ..TankKinematics::default() };
+        let g = k.to_tank_axes(&Vector3::new(0.0, 0.0, -9.81));
+        assert!((g - Vector3::new(9.81 * theta.sin(), 0.0, -9.81 * theta.cos())).norm() < 1e-14);
+        let end = Rotation3::from_euler_angles(0.0, theta, 0.0) * Vector3::x();
+        assert!(end.z < 0.0, "+x end lowered");
+    }
+
+    /// Roll, then pitch, then yaw: R = Rz Ry Rx, and R^T takes the world's vertical into tank axes.
+    #[test]
+    fn attitude_is_yaw_pitch_roll() {
+        let (roll, pitch, yaw) = (0.2_f64, -0.4_f64, 1.1_f64);
+        let k = TankKinematics { angle: Vector3::new(roll, pitch, yaw), ..TankKinematics::default() };
+        let rx = Rotation3::from_axis_angle(&Vector3::x_axis(), roll);
+        let ry = Rotation3::from_axis_angle(&Vector3::y_axis(), pitch);
+        let rz = Rotation3::from_axis_angle(&Vector3::z_axis(), yaw);
+        let v = Vector3::new(0.3, -0.5, 2.0);
+        assert!((k.to_tank_axes(&v) - (rz * ry * rx).inverse() * v).norm() < 1e-14);
+    }
+
+    /// The three fictitious terms against their closed forms for w and dw/dt about y in the x-z
+    /// plane: Euler -dw/dt x r = dw/dt (-r_z, r_x), centrifugal w^2 (r_x, r_z), Coriolis
+    /// -2 w x u = 2 w (-u_z, u_x); a particle at rest feels no Coriolis term.
+    #[test]
+    fn fictitious_forces_about_a_pivot() {
+        let (w, dw) = (1.5, -0.7);
+        let k = TankKinematics {
+            angular_velocity: Vector3::new(0.0, w, 0.0),
+            angular_acceleration: Vector3::new(0.0, dw, 0.0),
+            ..TankKinematics::default()
+        };
+        let pivot = Vector3::new(0.1, 0.0, -0.2);
+        let frame = TankFrame::<2>::new(&Vector3::zeros(), &k, &pivot);
+        let (x, u) = (SVector::<f64, 2>::new(0.4, 0.1), SVector::<f64, 2>::new(0.3, -0.2));
+        let (rx, rz) = (0.4 - 0.1, 0.1 + 0.2);
+        let euler_centrifugal = SVector::<f64, 2>::new(-dw * rz + w * w * rx, dw * rx + w * w * rz);
+        let coriolis = SVector::<f64, 2>::new(2.0 * w * 0.2, 2.0 * w * 0.3);
+        assert!((frame.inertial_acceleration(&x, &u) - euler_centrifugal - coriolis).norm() < 1e-14);
+        assert!((frame.inertial_acceleration(&x, &SVector::zeros()) - euler_centrifugal).norm() < 1e-14);
+        // the point fixed in the tank at x accelerates by the opposite of the first two
+        let arm = to_world(&x) - pivot;
+        assert!((to_solver::<2>(&k.point_acceleration(&arm)) + euler_centrifugal).norm() < 1e-14);
     }
 
     #[test]

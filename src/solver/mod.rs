@@ -26,11 +26,12 @@ use crate::sph::timestep::{self, Limit, Limits};
 use budget::{Budget, liquid_energy};
 use checks::{check_drift, check_finite, check_limits};
 use config::Config;
-use frame::TankKinematics;
-use nalgebra::SVector;
+use frame::{TankKinematics, to_world};
+use nalgebra::{Matrix3, SVector, Vector3};
+use particles::Particles;
 use passes::{Scratch, bytes, cell_grid, correct, drift, evaluate, limits};
 use rayon::prelude::*;
-use state::{Impulse, Loads, State};
+use state::{Frozen, Impulse, Loads, State};
 use worker_pool::WorkerPool;
 
 #[derive(Debug, thiserror::Error)]
@@ -87,6 +88,7 @@ impl<const D: usize> Solver<D> {
             diffusion: vec![0.0; nf],
             diffusion_previous: vec![0.0; nf],
             kinematics,
+            frozen: Frozen::default(),
             loads: Loads::default(),
             impulse: Impulse::default(),
             limits: Limits {
@@ -113,6 +115,7 @@ impl<const D: usize> Solver<D> {
         state.steps = 0;
         state.budget = Budget::default();
         state.impulse = Impulse::opening_at(0.0);
+        state.frozen = frozen(&state.particles, &config.reference_point);
         pool.install(|| {
             scratch.velocities.clone_from(&state.particles.velocity);
             state.budget.power = evaluate(config, state, scratch, &kinematics, 0.0);
@@ -216,15 +219,23 @@ impl<const D: usize> Solver<D> {
         Ok(())
     }
 
+    /// Refuses a motion that is not finite, or that turns a 2D slice out of its x-z plane.
     fn check_kinematics(&self, k: &TankKinematics) -> Result<(), SolverError> {
-        if k.acceleration.iter().all(|a| a.is_finite()) {
-            Ok(())
+        let vectors = [k.acceleration, k.angle, k.angular_velocity, k.angular_acceleration];
+        let reason = if !vectors.iter().flat_map(|v| v.iter()).all(|a| a.is_finite()) {
+            format!(
+                "tank motion is not finite: acceleration {:?}, angle {:?}, angular velocity {:?}, angular acceleration {:?}",
+                k.acceleration.as_slice(),
+                k.angle.as_slice(),
+                k.angular_velocity.as_slice(),
+                k.angular_acceleration.as_slice()
+            )
+        } else if let Some(components) = k.out_of_plane().filter(|_| D == 2) {
+            format!("a 2D slice turns about y only, but {components}")
         } else {
-            Err(SolverError::InvalidInput {
-                time: self.state.time,
-                reason: format!("tank acceleration {:?} is not finite", k.acceleration.as_slice()),
-            })
-        }
+            return Ok(());
+        };
+        Err(SolverError::InvalidInput { time: self.state.time, reason })
     }
 
     /// One Newmark step of size dt ending at t_new, computed on a copy of the state that
@@ -237,7 +248,8 @@ impl<const D: usize> Solver<D> {
         if trial.impulse.since != window {
             trial.impulse = Impulse::opening_at(window);
         }
-        let before = (trial.loads, config.rigid_acceleration(&trial.kinematics, trial.time));
+        let frozen = trial.frozen;
+        let before = (trial.loads, config.rigid(&trial.kinematics, trial.time, &frozen));
         pool.install(|| {
             drift(config, trial, scratch, dt);
             check_drift(config, trial)?;
@@ -250,7 +262,7 @@ impl<const D: usize> Solver<D> {
             let power = evaluate(config, trial, scratch, kinematics, t_new);
             correct(config, trial, scratch, dt);
             trial.budget.add_step(&power, dt);
-            let after = config.rigid_acceleration(kinematics, t_new);
+            let after = config.rigid(kinematics, t_new, &frozen);
             trial.impulse.add_step((&before.0, &before.1), (&trial.loads, &after), config.newmark.gamma, dt);
             check_finite(trial)
         })
@@ -265,4 +277,16 @@ impl<const D: usize> Solver<D> {
         std::mem::swap(state, trial);
         Ok(())
     }
+}
+
+/// The liquid as it stands, frozen: its mass, centre of mass and inertia about `pivot`, world
+/// (3-vector) form of the tank axes; summed in particle order, the same for any thread count.
+fn frozen<const D: usize>(p: &Particles<D>, pivot: &Vector3<f64>) -> Frozen {
+    let mass: f64 = p.fluid().map(|i| p.mass[i]).sum();
+    let moment = p.fluid().fold(Vector3::zeros(), |x, i| x + to_world(&p.position[i]) * p.mass[i]);
+    let inertia = p.fluid().fold(Matrix3::zeros(), |inertia, i| {
+        let r = to_world(&p.position[i]) - pivot;
+        inertia + (Matrix3::identity() * r.norm_squared() - r * r.transpose()) * p.mass[i]
+    });
+    Frozen { mass, centre: if mass > 0.0 { moment / mass } else { Vector3::zeros() }, inertia }
 }

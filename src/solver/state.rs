@@ -5,7 +5,7 @@ use crate::solver::budget::Budget;
 use crate::solver::frame::TankKinematics;
 use crate::solver::particles::Particles;
 use crate::sph::timestep::{Limit, Limits};
-use nalgebra::{SVector, Vector3};
+use nalgebra::{Matrix3, SVector, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// Force and moment the liquid exerts on the tank through the wall interactions, world axes
@@ -14,6 +14,25 @@ use serde::{Deserialize, Serialize};
 pub struct Loads {
     pub force: Vector3<f64>,
     pub moment: Vector3<f64>,
+}
+
+/// What the same liquid frozen rigid would feel and give at one instant (eq. 82), tank axes.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Rigid {
+    /// g - a at its centre of mass [m/s^2]; times the mass, its force on the tank.
+    pub acceleration: Vector3<f64>,
+    /// Its moment on the tank about the pivot [N m, per unit width in 2D].
+    pub moment: Vector3<f64>,
+}
+
+/// The same liquid frozen rigid as it stood at t = 0 (eq. 82), tank axes, per unit width in 2D.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Frozen {
+    pub mass: f64,
+    /// Centre of mass [m].
+    pub centre: Vector3<f64>,
+    /// Inertia tensor about the pivot, sum m (|r|^2 1 - r r^T) [kg m^2].
+    pub inertia: Matrix3<f64>,
 }
 
 /// The loads' impulse since `since`, the start of the present averaging window (the last
@@ -25,9 +44,11 @@ pub struct Impulse {
     pub since: f64,
     /// The integrals of force and moment [N s, N m s].
     pub loads: Loads,
-    /// The integral of g - a_tank, world axes: what the same liquid frozen rigid would feel,
-    /// for the rigid part of the mean sloshing force [m/s].
+    /// The integral of g - a at the frozen liquid's centre, tank axes: what the same liquid
+    /// frozen rigid would feel, for the rigid part of the mean sloshing force [m/s].
     pub rigid_acceleration: Vector3<f64>,
+    /// The integral of the frozen liquid's moment about the pivot [N m s].
+    pub rigid_moment: Vector3<f64>,
 }
 
 impl Impulse {
@@ -36,21 +57,22 @@ impl Impulse {
         Self { since: time, ..Self::default() }
     }
 
-    /// Adds a step of `dt` from the loads and rigid acceleration `before` to those `after`.
-    pub fn add_step(&mut self, before: (&Loads, &Vector3<f64>), after: (&Loads, &Vector3<f64>), gamma: f64, dt: f64) {
+    /// Adds a step of `dt` from the loads and rigid part `before` to those `after`.
+    pub fn add_step(&mut self, before: (&Loads, &Rigid), after: (&Loads, &Rigid), gamma: f64, dt: f64) {
         let (w0, w1) = ((1.0 - gamma) * dt, gamma * dt);
         self.loads.force += before.0.force * w0 + after.0.force * w1;
         self.loads.moment += before.0.moment * w0 + after.0.moment * w1;
-        self.rigid_acceleration += before.1 * w0 + after.1 * w1;
+        self.rigid_acceleration += before.1.acceleration * w0 + after.1.acceleration * w1;
+        self.rigid_moment += before.1.moment * w0 + after.1.moment * w1;
     }
 
-    /// The mean loads and rigid acceleration over the window ending at `now`; at its opening,
-    /// with no width yet, the instant's `(loads, rigid_acceleration)`.
-    pub fn mean(&self, now: f64, instant: (Loads, Vector3<f64>)) -> (Loads, Vector3<f64>) {
+    /// The mean loads and rigid part over the window ending at `now`; at its opening, with no
+    /// width yet, the instant's.
+    pub fn mean(&self, now: f64, instant: (Loads, Rigid)) -> (Loads, Rigid) {
         let width = now - self.since;
         if width > 0.0 {
             let loads = Loads { force: self.loads.force / width, moment: self.loads.moment / width };
-            (loads, self.rigid_acceleration / width)
+            (loads, Rigid { acceleration: self.rigid_acceleration / width, moment: self.rigid_moment / width })
         } else {
             instant
         }
@@ -71,6 +93,8 @@ pub struct State<const D: usize> {
     pub diffusion_previous: Vec<f64>,
     /// The tank motion of the last evaluation.
     pub kinematics: TankKinematics,
+    /// The liquid as it stands at t = 0, which the rigid part of the sloshing loads freezes.
+    pub frozen: Frozen,
     pub loads: Loads,
     pub impulse: Impulse,
     pub limits: Limits,

@@ -48,6 +48,18 @@ pub fn cap_angle<const D: usize>(centroid_height: f64, volume: f64) -> f64 {
     0.5 * (lo + hi)
 }
 
+/// Eq. 83: the moment about the pivot (p_x, p_z) of a layer of mean depth H in a tank of length
+/// L pitched by theta (gravity g (sin theta, -cos theta) in tank axes), at rest with its surface
+/// level in the world, z = H + tan(theta) (x - L/2), which must touch neither floor nor roof:
+/// the walls carry the liquid's weight m g at its centroid x_c = L/2 + tan(theta) L^2 / (12 H),
+/// z_c = H/2 + tan^2(theta) L^2 / (24 H), so M_y = m g [(z_c - p_z) sin theta + (x_c - p_x) cos theta].
+pub fn tilted_layer_moment(mass: f64, g: f64, length: f64, depth: f64, theta: f64, pivot: [f64; 2]) -> f64 {
+    let s = theta.tan();
+    let x_c = 0.5 * length + s * length * length / (12.0 * depth);
+    let z_c = 0.5 * depth + s * s * length * length / (24.0 * depth);
+    mass * g * ((z_c - pivot[1]) * theta.sin() + (x_c - pivot[0]) * theta.cos())
+}
+
 /// m_n / m_liq = 8 tanh(k_n h) / (k_n^3 L^2 h) for odd n (even modes give no net force).
 pub fn sloshing_mass_fraction(n: usize, length: f64, depth: f64) -> f64 {
     if n.is_multiple_of(2) {

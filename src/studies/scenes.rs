@@ -38,6 +38,20 @@ pub fn viscous_standing_wave(along: f64, zeta: f64) -> Scene {
     s
 }
 
+/// Issue 14's pitched tank: the hydrostatic tank (0.2 m long, filled to 0.1 m, gravity ramped
+/// in over 1 s) at L / `along`, made 0.2 m tall so that a 20 degree tilt's surface (0.136 m at the
+/// wall) stays a kernel support below the roof, run for 5 s, with nine probes across the middle
+/// 80 % of the length and the pivot at the floor's centre.
+pub fn pitched_tank(along: f64) -> Scene {
+    let mut s = example_scene("hydrostatic");
+    s.tank.height = 0.2;
+    s.numerics.dx = s.tank.length / along;
+    s.tank.reference_point = [0.5 * s.tank.length, 0.0, 0.0];
+    s.output.probes = Some((1..=9).map(|k| [0.1 * k as f64 * s.tank.length, 0.5]).collect());
+    s.output.end_time = 5.0;
+    s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -5,6 +5,7 @@
 use crate::cosim::analysis;
 use crate::run::diagnostics::Observer;
 use crate::run::simulation::Simulation;
+use crate::run::simulation::TankKinematics;
 use crate::run::standalone::{output_times, prescribed};
 use crate::scene::{Motion, Scene};
 use crate::solver::{Solver, SolverError};
@@ -12,11 +13,16 @@ use crate::studies::reference;
 
 /// Steps a simulation of the scene through its output times, calling `sample` with its solver
 /// at each; D must be the scene's dimension.
-pub fn sample<const D: usize, T>(
+pub fn sample<const D: usize, T>(scene: &Scene, sample: impl FnMut(&Solver<D>) -> T) -> Result<Vec<T>, SolverError> {
+    sample_moving(scene, &prescribed(scene), sample)
+}
+
+/// `sample` with the tank moved by `kinematics` instead of the scene's motion.
+pub fn sample_moving<const D: usize, T>(
     scene: &Scene,
+    kinematics: &dyn Fn(f64) -> TankKinematics,
     mut sample: impl FnMut(&Solver<D>) -> T,
 ) -> Result<Vec<T>, SolverError> {
-    let kinematics = prescribed(scene);
     let mut sim = Simulation::new(scene, kinematics(0.0))?;
     fn solver<'a, const D: usize>(sim: &'a Simulation, scene: &Scene) -> Result<&'a Solver<D>, SolverError> {
         sim.solver::<D>().ok_or(SolverError::Dimension { scene: scene.dimension, solver: D })
@@ -77,6 +83,53 @@ pub fn hydrostatic<const D: usize>(scene: &Scene, settled_from: f64) -> Result<H
         moment_error: settled.iter().map(|s| s.5).sum::<f64>() / n / (weight * 0.5 * scene.tank.length) - 1.0,
         max_velocity: settled.iter().map(|s| s.3).fold(0.0, f64::max) / (g * scene.fill.height).sqrt(),
         mass_constant: samples.iter().all(|s| s.4 == samples[0].4),
+    })
+}
+
+/// A 2D layer at rest in a tank pitched by a steady angle (issue 14, validation 1).
+#[derive(Clone, Debug)]
+pub struct SteadyTilt {
+    /// The free surface's slope in tank axes, least squares over the probes, time-averaged.
+    pub slope: f64,
+    /// tan(theta): level in the world.
+    pub expected_slope: f64,
+    /// Moment about the pivot `tank.reference_point`, y, time-averaged [N m].
+    pub moment: f64,
+    /// Eq. 83.
+    pub expected_moment: f64,
+    /// The sloshing moment, y: the moment less the frozen layer's, time-averaged [N m].
+    pub sloshing_moment: f64,
+    /// Eq. 83 less the moment of the layer as built (its centroid at (L/2, H/2)) under the
+    /// turned gravity.
+    pub expected_sloshing_moment: f64,
+}
+
+/// Pitches the tank of a 2D layer scene by `theta` about y, held from t = 0 (gravity turned into
+/// tank axes, eq. 82), and averages the surface slope and the moment over the outputs from
+/// `settled_from` on; the scene's probes measure the surface.
+pub fn steady_tilt(scene: &Scene, theta: f64, settled_from: f64) -> Result<SteadyTilt, SolverError> {
+    let tilt = TankKinematics { angle: nalgebra::Vector3::new(0.0, theta, 0.0), ..TankKinematics::default() };
+    let observer = Observer::new(scene);
+    let xs: Vec<f64> = observer.probes.iter().map(|p| p[0]).collect();
+    let samples = sample_moving::<2, _>(scene, &|_| tilt, |s| {
+        let d = observer.observe(s);
+        let slope = analysis::line_fit(&xs, &d.probes).1;
+        (d.time, [slope, d.instant.moment.y, d.instant.sloshing_moment.y], d.fluid_mass)
+    })?;
+    let settled: Vec<_> = samples.iter().filter(|s| s.0 >= settled_from - 1e-9).collect();
+    let mean = |k: usize| settled.iter().map(|s| s.1[k]).sum::<f64>() / settled.len() as f64;
+    let (l, mass, g) = (scene.tank.length, samples[0].2, vertical_gravity(scene));
+    let depth = mass / (scene.fluid.density * l * scene.tank.width);
+    let [p_x, _, p_z] = scene.tank.reference_point;
+    let expected_moment = reference::tilted_layer_moment(mass, g, l, depth, theta, [p_x, p_z]);
+    let as_built = mass * g * ((0.5 * depth - p_z) * theta.sin() + (0.5 * l - p_x) * theta.cos());
+    Ok(SteadyTilt {
+        slope: mean(0),
+        expected_slope: theta.tan(),
+        moment: mean(1),
+        expected_moment,
+        sloshing_moment: mean(2),
+        expected_sloshing_moment: expected_moment - as_built,
     })
 }
 

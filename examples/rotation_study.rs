@@ -1,0 +1,41 @@
+//! Issue 14, validation 1: a layer at rest in a tank pitched by a steady angle, at each
+//! resolution: the surface slope in tank axes against tan theta, the moment about the pivot
+//! against the tilted layer's hydrostatic moment (eq. 83) and the sloshing moment against that
+//! less the built layer's. Prints the markdown table of docs/validation.md section 9:
+//!
+//!     cargo run --release --example rotation_study [-- --along 20,40,80 --degrees 5,20]
+
+use clap::Parser;
+use slosh::studies::scenes::pitched_tank;
+use slosh::studies::validation::steady_tilt;
+
+#[derive(Parser)]
+struct Options {
+    /// Particles along the tank length, comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "20,40")]
+    along: Vec<f64>,
+    /// Pitch angles [degrees], comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "5,20")]
+    degrees: Vec<f64>,
+}
+
+fn main() {
+    let options = Options::parse();
+    println!(
+        "| dx | pitch | slope / tan theta - 1 | moment / eq. 83 - 1 | sloshing moment / eq. 83 less the built layer's - 1 | wall time [s] |"
+    );
+    println!("| --- | --- | --- | --- | --- | --- |");
+    for &along in &options.along {
+        for &degrees in &options.degrees {
+            let start = std::time::Instant::now();
+            let r = steady_tilt(&pitched_tank(along), degrees.to_radians(), 4.0).expect("the pitched tank runs");
+            println!(
+                "| L/{along} | {degrees} deg | {:+.3} % | {:+.3} % | {:+.3} % | {:.0} |",
+                100.0 * (r.slope / r.expected_slope - 1.0),
+                100.0 * (r.moment / r.expected_moment - 1.0),
+                100.0 * (r.sloshing_moment / r.expected_sloshing_moment - 1.0),
+                start.elapsed().as_secs_f64()
+            );
+        }
+    }
+}
