@@ -1,13 +1,15 @@
-//! Issue 14, validation 1: a layer at rest in a tank pitched by a steady angle, at each
-//! resolution: the surface slope in tank axes against tan theta, the moment about the pivot
+//! Issue 14, validations 1 and 3, at each resolution. A layer at rest in a tank pitched by a
+//! steady angle: the surface slope in tank axes against tan theta, the moment about the pivot
 //! against the tilted layer's hydrostatic moment (eq. 83) and the sloshing moment against that
-//! less the built layer's. Prints the markdown table of docs/validation.md section 9:
+//! less the built layer's. The metre tank pitched harmonically below and above its first
+//! resonance: the moment against linear potential theory (eq. 85). Prints the markdown tables
+//! of docs/validation.md section 9:
 //!
 //!     cargo run --release --example rotation_study [-- --along 20,40,80 --degrees 5,20]
 
 use clap::Parser;
-use slosh::studies::scenes::pitched_tank;
-use slosh::studies::validation::steady_tilt;
+use slosh::studies::scenes::{pitched_harmonically, pitched_tank};
+use slosh::studies::validation::{pitch_response, steady_tilt};
 
 #[derive(Parser)]
 struct Options {
@@ -17,6 +19,10 @@ struct Options {
     /// Pitch angles [degrees], comma-separated.
     #[arg(long, value_delimiter = ',', default_value = "5,20")]
     degrees: Vec<f64>,
+    /// Forcing frequencies of the pitch excitation over the first mode's, with the forcing
+    /// periods each runs, RATIO:PERIODS comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "0.5:16,1.3:12")]
+    pitch: Vec<String>,
 }
 
 fn main() {
@@ -34,6 +40,27 @@ fn main() {
                 100.0 * (r.slope / r.expected_slope - 1.0),
                 100.0 * (r.moment / r.expected_moment - 1.0),
                 100.0 * (r.sloshing_moment / r.expected_sloshing_moment - 1.0),
+                start.elapsed().as_secs_f64()
+            );
+        }
+    }
+    println!();
+    println!(
+        "| dx | Omega / omega_1 | periods | moment in phase [N m] | in quadrature [N m] | eq. 85 [N m] | deviation | wall time [s] |"
+    );
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- |");
+    for &along in &options.along {
+        for case in &options.pitch {
+            let (ratio, periods) = case.split_once(':').expect("RATIO:PERIODS");
+            let (ratio, periods): (f64, f64) = (ratio.parse().expect("a ratio"), periods.parse().expect("periods"));
+            let start = std::time::Instant::now();
+            let r = pitch_response(&pitched_harmonically(along, ratio, periods)).expect("the pitched tank runs");
+            println!(
+                "| L/{along} | {ratio} | {periods} | {:.5} | {:.5} | {:.5} | {:+.2} % | {:.0} |",
+                r.in_phase,
+                r.quadrature,
+                r.expected,
+                100.0 * (r.in_phase / r.expected - 1.0),
                 start.elapsed().as_secs_f64()
             );
         }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SloshingTank" guid="{5b0c2f7e-1d4a-4e8b-9c3f-7a61d2e8b940}" description="SPH model of a small sloshing tank, shipped as an FMI 2.0 Co-Simulation FMU" generationTool="slosh 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SloshingTank" guid="{6388f7ef-63a1-41fb-a480-494c6865bcb6}" description="SPH model of a small sloshing tank, shipped as an FMI 2.0 Co-Simulation FMU" generationTool="slosh 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SloshingTank" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>

@@ -5,17 +5,17 @@
 use nalgebra::Vector3;
 use slosh::run::simulation::{Simulation, SolverError, TankKinematics};
 use slosh::scene::{Scene, Switch};
-use slosh::studies::scenes::{example_scene, pitched_tank};
-use slosh::studies::validation::steady_tilt;
+use slosh::studies::scenes::{example_scene, pitched_harmonically, pitched_tank};
+use slosh::studies::validation::{pitch_response, steady_tilt};
 
-/// Validation 1 at 5 and 20 degrees, in the pitched tank at L/40: the surface is level in the world (slope tan theta in tank
+/// Validation 1 at 5 and 20 degrees, in the pitched tank at L/20: the surface is level in the world (slope tan theta in tank
 /// axes), the moment about the pivot is the tilted layer's hydrostatic moment (eq. 83) and the
 /// sloshing moment is that less the built layer's (the frozen liquid of eq. 82), each within 2 %, averaged over t = 4-5 s after the 1 s gravity ramp (over t = 2-3 s the ramp's
 /// sloshing has not died out: the slope at 5 degrees reads -2.0 % there, -0.29 % at 4-5 s).
 #[test]
 fn a_layer_in_a_pitched_tank_is_level_in_the_world() {
     for degrees in [5.0_f64, 20.0] {
-        let r = steady_tilt(&pitched_tank(40.0), degrees.to_radians(), 4.0).unwrap();
+        let r = steady_tilt(&pitched_tank(20.0), degrees.to_radians(), 4.0).unwrap();
         let slope_error = r.slope / r.expected_slope - 1.0;
         let moment_error = r.moment / r.expected_moment - 1.0;
         let sloshing_error = r.sloshing_moment / r.expected_sloshing_moment - 1.0;
@@ -34,6 +34,29 @@ fn a_layer_in_a_pitched_tank_is_level_in_the_world() {
         assert!(slope_error.abs() < 0.02);
         assert!(moment_error.abs() < 0.02);
         assert!(sloshing_error.abs() < 0.02);
+    }
+}
+
+/// Validation 3: the metre tank pitched by 1 degree about the liquid's mid-depth on the centre
+/// line, below the first resonance (Omega = 0.5 omega_1, 16 periods) and above it (1.3 omega_1,
+/// 12 periods), at L/20: the moment about the pivot in phase with the pitch against linear
+/// potential theory (eq. 85) within 5 %, fitted over the second half of the run. Near resonance
+/// the theory is steep (+2.8 % per 1 % of Omega / omega_1 at 1.3), so the scheme's frequency
+/// error shows; about the floor's centre it is +8.4 % per 1 % and the comparison reads +13 % at
+/// L/20 (docs/validation.md section 9).
+#[test]
+fn the_pitch_moment_is_linear_theorys() {
+    for (ratio, periods) in [(0.5, 16.0), (1.3, 12.0)] {
+        let r = pitch_response(&pitched_harmonically(20.0, ratio, periods)).unwrap();
+        let error = r.in_phase / r.expected - 1.0;
+        eprintln!(
+            "Omega = {ratio} omega_1: moment in phase {:.5} N m, in quadrature {:.5}, theory {:.5} ({:+.2} %)",
+            r.in_phase,
+            r.quadrature,
+            r.expected,
+            100.0 * error
+        );
+        assert!(error.abs() < 0.05);
     }
 }
 

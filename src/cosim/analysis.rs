@@ -71,9 +71,15 @@ pub fn damped_frequency(t: &[f64], v: &[f64]) -> Option<(f64, f64)> {
 /// Amplitude of the component at angular frequency omega, by least squares on
 /// {sin, cos, 1} over the samples with t >= t_from.
 pub fn amplitude_at(t: &[f64], v: &[f64], omega: f64, t_from: f64) -> Option<f64> {
+    harmonic_components(t, v, omega, t_from).map(|(a, b)| a.hypot(b))
+}
+
+/// (a, b) of v ~ a sin(omega t) + b cos(omega t) + c, least squares over the samples with
+/// t >= t_from.
+pub fn harmonic_components(t: &[f64], v: &[f64], omega: f64, t_from: f64) -> Option<(f64, f64)> {
     let (t, v): (Vec<f64>, Vec<f64>) = t.iter().zip(v).filter(|(ti, _)| **ti >= t_from).map(|(a, b)| (*a, *b)).unzip();
     let (c, _) = least_squares(&t, &v, |ti| nalgebra::Vector3::new((omega * ti).sin(), (omega * ti).cos(), 1.0))?;
-    Some(c[0].hypot(c[1]))
+    Some((c[0], c[1]))
 }
 
 /// Angular frequency and damping ratio lambda / omega of the `count` oscillatory modes of a

@@ -18,8 +18,10 @@ pub mod variables;
 
 pub const MODEL_IDENTIFIER: &str = "SloshingTank";
 
-/// Shared by the code and modelDescription.xml; fmi2Instantiate refuses any other.
-pub const GUID: &str = "{5b0c2f7e-1d4a-4e8b-9c3f-7a61d2e8b940}";
+/// Shared by the code and modelDescription.xml; fmi2Instantiate refuses any other, and a saved
+/// state of another carries its own. A new one with every change of the variables or of the
+/// saved state's layout (last: the rotation inputs and the sloshing moment, issue 14).
+pub const GUID: &str = "{6388f7ef-63a1-41fb-a480-494c6865bcb6}";
 
 /// (name, description) of each log category, in the order of `instance::Category`.
 pub const LOG_CATEGORIES: [(&str, &str); 3] = [

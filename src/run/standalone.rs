@@ -21,7 +21,15 @@ pub enum RunError {
 
 /// Tank kinematics of the scene's prescribed motion.
 pub fn prescribed(scene: &Scene) -> impl Fn(f64) -> TankKinematics + '_ {
-    move |t| TankKinematics::translation(motion::tank_acceleration(&scene.motion, t))
+    move |t| {
+        let [angle, angular_velocity, angular_acceleration] = motion::tank_rotation(&scene.motion, t);
+        TankKinematics {
+            acceleration: motion::tank_acceleration(&scene.motion, t),
+            angle,
+            angular_velocity,
+            angular_acceleration,
+        }
+    }
 }
 
 /// Output times k * interval up to end_time, computed without accumulating round-off.

@@ -271,6 +271,17 @@ pub enum Motion {
         #[serde(default)]
         ramp_time: f64,
     },
+    /// Rotation theta(t) = amplitude sin(2 pi f t) about the tank's `axis` through the pivot
+    /// `tank.reference_point`, ramped in over `ramp_time` (docs/formulation.md eq. 84).
+    HarmonicRotation {
+        /// [degrees]
+        amplitude: f64,
+        frequency: f64,
+        #[serde(default)]
+        axis: Axis,
+        #[serde(default)]
+        ramp_time: f64,
+    },
     /// Rows of [t, a_x, a_y, a_z].
     Table {
         rows: Vec<[f64; 4]>,
@@ -280,6 +291,23 @@ pub enum Motion {
     FreeDecay {
         amplitude: f64,
     },
+}
+
+/// A tank axis.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Axis {
+    X,
+    #[default]
+    Y,
+    Z,
+}
+
+impl Axis {
+    /// 0, 1, 2 for x, y, z.
+    pub fn index(self) -> usize {
+        self as usize
+    }
 }
 
 fn default_direction() -> [f64; 3] {

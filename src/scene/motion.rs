@@ -1,4 +1,4 @@
-//! Prescribed tank motion of standalone runs: the acceleration a_tank(t).
+//! Prescribed tank motion of standalone runs: the acceleration a_tank(t) and the rotation.
 
 use super::{Interpolation, Motion, Scene};
 use nalgebra::Vector3;
@@ -34,7 +34,38 @@ pub fn tank_acceleration(motion: &Motion, t: f64) -> Vector3<f64> {
             dir * (-amplitude * omega * omega * (omega * t).sin() * ramp(t, *ramp_time))
         }
         Motion::Table { rows, interpolation } => table(rows, *interpolation, t),
+        Motion::HarmonicRotation { .. } => Vector3::zeros(),
     }
+}
+
+/// The tank's rotation at time t, tank axes: (angles [rad], angular velocity [rad/s], angular
+/// acceleration [rad/s^2]); zero for a motion that does not turn the tank.
+pub fn tank_rotation(motion: &Motion, t: f64) -> [Vector3<f64>; 3] {
+    let Motion::HarmonicRotation { amplitude, frequency, axis, ramp_time } = motion else {
+        return [Vector3::zeros(); 3];
+    };
+    let (omega, a) = (2.0 * PI * frequency, amplitude.to_radians());
+    let [r, dr, ddr] = ramp_derivatives(t, *ramp_time);
+    let (sin, cos) = (omega * t).sin_cos();
+    let theta = [
+        a * r * sin,
+        a * (dr * sin + r * omega * cos),
+        a * (ddr * sin + 2.0 * dr * omega * cos - r * omega * omega * sin),
+    ];
+    theta.map(|value| {
+        let mut v = Vector3::zeros();
+        v[axis.index()] = value;
+        v
+    })
+}
+
+/// Eq. 84: the ramp (1 - cos(pi t / T)) / 2 and its first two derivatives.
+fn ramp_derivatives(t: f64, duration: f64) -> [f64; 3] {
+    if t >= duration {
+        return [1.0, 0.0, 0.0];
+    }
+    let s = PI / duration;
+    [ramp(t, duration), 0.5 * s * (s * t).sin(), 0.5 * s * s * (s * t).cos()]
 }
 
 /// Gravity switched on smoothly over `duration` (Adami, Hu & Adams 2012, sec. 4.1):
@@ -76,6 +107,28 @@ fn table(rows: &[[f64; 4]], interpolation: Interpolation, t: f64) -> Vector3<f64
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The rate and acceleration of a ramped harmonic rotation are the angle's derivatives
+    /// (central differences, to their truncation error), during the ramp and after it.
+    #[test]
+    fn harmonic_rotation_rates_are_the_angles_derivatives() {
+        let motion =
+            Motion::HarmonicRotation { amplitude: 3.0, frequency: 2.0, axis: crate::scene::Axis::Y, ramp_time: 0.4 };
+        let angle = |t: f64| tank_rotation(&motion, t)[0].y;
+        let h = 1e-5;
+        for t in [0.05, 0.23, 0.37, 0.61] {
+            let [_, rate, acceleration] = tank_rotation(&motion, t);
+            let rate_fd = (angle(t + h) - angle(t - h)) / (2.0 * h);
+            let acceleration_fd = (angle(t + h) - 2.0 * angle(t) + angle(t - h)) / (h * h);
+            assert!((rate.y - rate_fd).abs() < 1e-8, "t = {t}: {} against {rate_fd}", rate.y);
+            assert!(
+                (acceleration.y - acceleration_fd).abs() < 1e-4,
+                "t = {t}: {} against {acceleration_fd}",
+                acceleration.y
+            );
+            assert_eq!((rate.x, rate.z), (0.0, 0.0));
+        }
+    }
 
     #[test]
     fn harmonic_is_minus_omega_squared_displacement_after_ramp() {

@@ -4,7 +4,7 @@
 
 use super::bounds;
 use super::resolve::Resolved;
-use super::{Motion, Scene, SceneError, Switch};
+use super::{Axis, Motion, Scene, SceneError, Switch};
 use nalgebra::Vector3;
 
 /// Upper bound of the solver's memory per particle, used to refuse scenes that cannot fit.
@@ -252,6 +252,25 @@ impl Scene {
                 }
                 if !(ramp_time.is_finite() && *ramp_time >= 0.0) {
                     return Err(invalid("motion.ramp_time", ramp_time, "must be >= 0"));
+                }
+                Ok(())
+            }
+            Motion::HarmonicRotation { amplitude, frequency, axis, ramp_time } => {
+                if !amplitude.is_finite() {
+                    return Err(invalid("motion.amplitude", amplitude, "must be finite (degrees)"));
+                }
+                if !(frequency.is_finite() && *frequency > 0.0) {
+                    return Err(invalid("motion.frequency", frequency, "must be a finite number > 0"));
+                }
+                if !(ramp_time.is_finite() && *ramp_time >= 0.0) {
+                    return Err(invalid("motion.ramp_time", ramp_time, "must be >= 0"));
+                }
+                if self.dimension == 2 && *axis != Axis::Y {
+                    return Err(invalid(
+                        "motion.axis",
+                        format!("{axis:?}").to_lowercase(),
+                        "must be y in 2D: the x-z slice turns about y only",
+                    ));
                 }
                 Ok(())
             }

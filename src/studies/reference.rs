@@ -60,6 +60,58 @@ pub fn tilted_layer_moment(mass: f64, g: f64, length: f64, depth: f64, theta: f6
     mass * g * ((z_c - pivot[1]) * theta.sin() + (x_c - pivot[0]) * theta.cos())
 }
 
+/// Eq. 85: the moment about the pivot (L/2, p_z) that a layer of depth h in a 2D rectangular
+/// tank of length L gives the tank, per unit width and per radian of a small harmonic pitch
+/// theta = theta_0 sin(Omega t) (positive lowering the +x end), in phase with theta: linear
+/// potential theory without damping (the modal equations of Faltinsen & Timokha 2009, ch. 5,
+/// with the Stokes-Joukowski potential of the rectangle; docs/formulation.md derives it). The
+/// odd modes n < 2 `modes` and the series of the potential to as many terms.
+pub fn pitch_moment_per_radian(
+    length: f64,
+    depth: f64,
+    pivot_height: f64,
+    g: f64,
+    density: f64,
+    omega: f64,
+    modes: usize,
+) -> f64 {
+    let (l, h, a) = (length, depth, 0.5 * length);
+    // the pivot's height above the still surface
+    let z_p = pivot_height - h;
+    let odd = |count: usize| (0..count).map(|k| (2 * k + 1) as f64);
+    // the Stokes-Joukowski potential Psi = -x (z - z_p) + A_0 x + sum A_m sinh(mu_m x) cos(mu_m (z + h))
+    let a_0 = -h - 2.0 * z_p;
+    let mu = |m: f64| m * PI / h;
+    // A_m sinh(mu_m x) with A_m = -8 h / (m^2 pi^2 mu_m cosh(mu_m a)), written without overflow
+    let a_sinh = |m: f64, x: f64| {
+        let ratio = ((mu(m) * (x.abs() - a)).exp() - (-mu(m) * (x.abs() + a)).exp()) / (1.0 + (-2.0 * mu(m) * a).exp());
+        -8.0 * h / (m * m * PI * PI * mu(m)) * ratio * x.signum()
+    };
+    let a_cosh_over_sinh = |m: f64| 1.0 / (mu(m) * a).tanh();
+    // J = integral of Psi dPsi/dn over the walls: twice the right wall's plus the floor's
+    let right_wall = -a * ((h + z_p).powi(3) - z_p.powi(3)) / 3.0 - a_0 * a * h * (0.5 * h + z_p)
+        + odd(modes).map(|m| a_sinh(m, a) * (-2.0 / (mu(m) * mu(m)))).sum::<f64>();
+    let floor = -z_p * l.powi(3) / 12.0
+        + odd(modes)
+            .map(|m| 2.0 * a_sinh(m, a) * (a * a_cosh_over_sinh(m) / mu(m) - 1.0 / (mu(m) * mu(m))))
+            .sum::<f64>();
+    let inertia = 2.0 * right_wall + floor;
+    let sloshing: f64 = odd(modes)
+        .map(|n| {
+            let k = n * PI / l;
+            let kappa = k * (k * h).tanh();
+            let omega_n2 = g * kappa;
+            let x_n = -4.0 * l / (n * n * PI * PI);
+            let psi_n = -pivot_height * x_n
+                - 2.0 / l * odd(modes).map(|m| 16.0 * h / (m * m * PI * PI * (mu(m) * mu(m) + k * k))).sum::<f64>();
+            let beta_n = (omega_n2 * x_n + omega_n2 / g * psi_n * omega * omega) / (omega_n2 - omega * omega);
+            0.5 * l * omega * omega * beta_n * (x_n + kappa * psi_n) / kappa
+        })
+        .sum();
+    let hydrostatic = g * (l.powi(3) / 12.0 + l * h * (0.5 * h - pivot_height));
+    density * (hydrostatic + omega * omega * inertia + sloshing)
+}
+
 /// m_n / m_liq = 8 tanh(k_n h) / (k_n^3 L^2 h) for odd n (even modes give no net force).
 pub fn sloshing_mass_fraction(n: usize, length: f64, depth: f64) -> f64 {
     if n.is_multiple_of(2) {
@@ -175,6 +227,26 @@ pub const MARTIN_MOYCE_2_25_IN: [(f64, f64); 9] = [
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Eq. 85 at Omega = 0 is the slope of eq. 83 at theta = 0 (two derivations of the tilted
+    /// layer's moment), for pivots below, in and above the liquid; and it converges in its
+    /// series (200 against 400 terms).
+    #[test]
+    fn the_pitch_moment_at_rest_is_the_tilted_layers() {
+        let (l, h, g, rho) = (0.2, 0.1, 9.81, 1000.0);
+        for p_z in [-0.1, 0.0, 0.05, 0.2] {
+            let theta = 1e-6;
+            let slope = tilted_layer_moment(rho * l * h, g, l, h, theta, [0.5 * l, p_z]) / theta;
+            let rest = pitch_moment_per_radian(l, h, p_z, g, rho, 0.0, 200);
+            assert!((rest / slope - 1.0).abs() < 1e-9, "p_z = {p_z}: {rest} against {slope}");
+            let omega = 1.3 * sloshing_frequency(1, l, h, g, 0.0);
+            let (coarse, fine) = (
+                pitch_moment_per_radian(l, h, p_z, g, rho, omega, 200),
+                pitch_moment_per_radian(l, h, p_z, g, rho, omega, 400),
+            );
+            assert!((coarse / fine - 1.0).abs() < 1e-6, "p_z = {p_z}: {coarse} against {fine}");
+        }
+    }
 
     #[test]
     fn matches_the_tabulated_tank_lengths() {

@@ -2,7 +2,7 @@
 //! read from the source tree at run time (studies run from the repository).
 
 use crate::scene::dimensionless::sloshing_frequency;
-use crate::scene::{Motion, Scene, Switch, WallSlip};
+use crate::scene::{Axis, Motion, Scene, Switch, WallSlip};
 use std::path::PathBuf;
 
 /// examples/scenes/NAME.toml.
@@ -49,6 +49,21 @@ pub fn pitched_tank(along: f64) -> Scene {
     s.tank.reference_point = [0.5 * s.tank.length, 0.0, 0.0];
     s.output.probes = Some((1..=9).map(|k| [0.1 * k as f64 * s.tank.length, 0.5]).collect());
     s.output.end_time = 5.0;
+    s
+}
+
+/// Issue 14's pitch excitation: the metre tank (examples/scenes/free_decay.toml, L = 0.2 m,
+/// h = 0.1 m) at L / `along`, pitched by 1 degree at `ratio` times its first-mode frequency about
+/// the pivot (L/2, h/2) on the centre line at the liquid's mid-depth, ramped in over two forcing
+/// periods and run for `periods` of them, sampled 40 times a period.
+pub fn pitched_harmonically(along: f64, ratio: f64, periods: f64) -> Scene {
+    let mut s = example_scene("free_decay");
+    let (l, h) = (s.tank.length, s.fill.height);
+    let frequency = ratio * sloshing_frequency(1, l, h, -s.fluid.gravity[2], 0.0) / (2.0 * std::f64::consts::PI);
+    s.numerics.dx = l / along;
+    s.tank.reference_point = [0.5 * l, 0.0, 0.5 * h];
+    s.motion = Motion::HarmonicRotation { amplitude: 1.0, frequency, axis: Axis::Y, ramp_time: 2.0 / frequency };
+    (s.output.end_time, s.output.interval) = (periods / frequency, 0.025 / frequency);
     s
 }
 

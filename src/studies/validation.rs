@@ -133,6 +133,35 @@ pub fn steady_tilt(scene: &Scene, theta: f64, settled_from: f64) -> Result<Stead
     })
 }
 
+/// The moment of a 2D layer in a tank pitched harmonically about the centre of its floor line
+/// (issue 14, validation 3).
+#[derive(Clone, Debug)]
+pub struct PitchResponse {
+    /// The moment about the pivot, y, in phase with the pitch theta_0 sin(Omega t) [N m].
+    pub in_phase: f64,
+    /// Its component in quadrature (the damping's) [N m].
+    pub quadrature: f64,
+    /// Eq. 85 times theta_0 and tank.width.
+    pub expected: f64,
+}
+
+/// Runs a 2D scene whose motion is a harmonic rotation about y, with the pivot at x = L/2, and
+/// fits the moment about the pivot at the forcing frequency over the run's second half.
+pub fn pitch_response(scene: &Scene) -> Result<PitchResponse, SolverError> {
+    let Motion::HarmonicRotation { amplitude, frequency, .. } = scene.motion else {
+        panic!("the pitch response needs a harmonic rotation");
+    };
+    let observer = Observer::new(scene);
+    let samples = sample::<2, _>(scene, |s| (s.time(), observer.observe(s).instant.moment.y))?;
+    let (t, moment): (Vec<f64>, Vec<f64>) = samples.into_iter().unzip();
+    let omega = 2.0 * std::f64::consts::PI * frequency;
+    let (in_phase, quadrature) =
+        analysis::harmonic_components(&t, &moment, omega, 0.5 * scene.output.end_time).expect("enough samples");
+    let (l, h, g, p_z) = (scene.tank.length, scene.fill.height, vertical_gravity(scene), scene.tank.reference_point[2]);
+    let per_radian = reference::pitch_moment_per_radian(l, h, p_z, g, scene.fluid.density, omega, 200);
+    Ok(PitchResponse { in_phase, quadrature, expected: per_radian * amplitude.to_radians() * scene.tank.width })
+}
+
 /// (T, Z, Z_exp): the dimensionless time, the front measured and the experiment's.
 pub type FrontPoint = (f64, f64, f64);
 
