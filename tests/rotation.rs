@@ -39,11 +39,10 @@ fn a_layer_in_a_pitched_tank_is_level_in_the_world() {
 
 /// Validation 3: the metre tank pitched by 1 degree about the liquid's mid-depth on the centre
 /// line, below the first resonance (Omega = 0.5 omega_1, 16 periods) and above it (1.3 omega_1,
-/// 12 periods), at L/20: the moment about the pivot in phase with the pitch against linear
-/// potential theory (eq. 85) within 5 %, fitted over the second half of the run. Near resonance
-/// the theory is steep (+2.8 % per 1 % of Omega / omega_1 at 1.3), so the scheme's frequency
-/// error shows; about the floor's centre it is +8.4 % per 1 % and the comparison reads +13 % at
-/// L/20 (docs/validation.md section 9).
+/// 12 periods), at L/20: the moment about the pivot in phase with the pitch, the free first mode
+/// fitted out, against linear potential theory (eq. 85) within 5 % (measured -3.2 % and +3.3 %).
+/// About the floor's centre the 1.3 omega_1 case reads about +15 %, not understood yet
+/// (docs/validation.md section 9).
 #[test]
 fn the_pitch_moment_is_linear_theorys() {
     for (ratio, periods) in [(0.5, 16.0), (1.3, 12.0)] {

@@ -71,14 +71,21 @@ pub fn damped_frequency(t: &[f64], v: &[f64]) -> Option<(f64, f64)> {
 /// Amplitude of the component at angular frequency omega, by least squares on
 /// {sin, cos, 1} over the samples with t >= t_from.
 pub fn amplitude_at(t: &[f64], v: &[f64], omega: f64, t_from: f64) -> Option<f64> {
-    harmonic_components(t, v, omega, t_from).map(|(a, b)| a.hypot(b))
-}
-
-/// (a, b) of v ~ a sin(omega t) + b cos(omega t) + c, least squares over the samples with
-/// t >= t_from.
-pub fn harmonic_components(t: &[f64], v: &[f64], omega: f64, t_from: f64) -> Option<(f64, f64)> {
     let (t, v): (Vec<f64>, Vec<f64>) = t.iter().zip(v).filter(|(ti, _)| **ti >= t_from).map(|(a, b)| (*a, *b)).unzip();
     let (c, _) = least_squares(&t, &v, |ti| nalgebra::Vector3::new((omega * ti).sin(), (omega * ti).cos(), 1.0))?;
+    Some(c[0].hypot(c[1]))
+}
+
+/// (a, b) of the forced response a sin(omega t) + b cos(omega t) in
+/// v ~ a sin(omega t) + b cos(omega t) + c + d sin(omega_free t) + e cos(omega_free t): the free
+/// oscillation at `omega_free` that a start leaves is fitted out, least squares over t >= t_from.
+pub fn forced_components(t: &[f64], v: &[f64], omega: f64, omega_free: f64, t_from: f64) -> Option<(f64, f64)> {
+    let (t, v): (Vec<f64>, Vec<f64>) = t.iter().zip(v).filter(|(ti, _)| **ti >= t_from).map(|(a, b)| (*a, *b)).unzip();
+    let basis = |ti: f64| {
+        let ((s, c), (s_free, c_free)) = ((omega * ti).sin_cos(), (omega_free * ti).sin_cos());
+        nalgebra::SVector::<f64, 5>::from([s, c, 1.0, s_free, c_free])
+    };
+    let (c, _) = least_squares(&t, &v, basis)?;
     Some((c[0], c[1]))
 }
 
@@ -142,6 +149,21 @@ pub fn band_rms(v: &[f64], dt: f64, split: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A forced response at omega beside a free one at omega_free and an offset: the forced
+    /// components come back to round-off; without the free term in the fit they would not.
+    #[test]
+    fn the_forced_response_is_fitted_apart_from_the_free_one() {
+        let (omega, omega_free) = (15.0, 11.9);
+        let t: Vec<f64> = (0..2000).map(|k| k as f64 * 1e-3).collect();
+        let v: Vec<f64> = t
+            .iter()
+            .map(|&t| 0.3 * (omega * t).sin() - 0.05 * (omega * t).cos() + 0.2 + 0.4 * (omega_free * t + 0.7).sin())
+            .collect();
+        let (a, b) = forced_components(&t, &v, omega, omega_free, 0.0).unwrap();
+        assert!((a - 0.3).abs() < 1e-10 && (b + 0.05).abs() < 1e-10, "{a} {b}");
+        assert!((amplitude_at(&t, &v, omega, 0.0).unwrap() - 0.3_f64.hypot(0.05)).abs() > 1e-3);
+    }
 
     /// Two tones, one either side of the split, at amplitudes whose rms is a / sqrt(2).
     #[test]

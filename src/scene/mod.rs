@@ -282,9 +282,10 @@ pub enum Motion {
         #[serde(default)]
         ramp_time: f64,
     },
-    /// Rows of [t, a_x, a_y, a_z].
+    /// Rows of [t, a_x, a_y, a_z], or of those and the angles, the angular velocity and the
+    /// angular acceleration, each x, y, z (13 columns; eq. 82).
     Table {
-        rows: Vec<[f64; 4]>,
+        rows: Vec<Vec<f64>>,
         interpolation: Interpolation,
     },
     /// Tank at rest, free surface tilted as the first mode: eta(x) = amplitude cos(pi x / L).

@@ -33,7 +33,10 @@ pub fn tank_acceleration(motion: &Motion, t: f64) -> Vector3<f64> {
             let dir = Vector3::from(*direction).normalize();
             dir * (-amplitude * omega * omega * (omega * t).sin() * ramp(t, *ramp_time))
         }
-        Motion::Table { rows, interpolation } => table(rows, *interpolation, t),
+        Motion::Table { rows, interpolation } => {
+            let columns = table(rows, *interpolation, t);
+            Vector3::new(columns[0], columns[1], columns[2])
+        }
         Motion::HarmonicRotation { .. } => Vector3::zeros(),
     }
 }
@@ -41,8 +44,13 @@ pub fn tank_acceleration(motion: &Motion, t: f64) -> Vector3<f64> {
 /// The tank's rotation at time t, tank axes: (angles [rad], angular velocity [rad/s], angular
 /// acceleration [rad/s^2]); zero for a motion that does not turn the tank.
 pub fn tank_rotation(motion: &Motion, t: f64) -> [Vector3<f64>; 3] {
-    let Motion::HarmonicRotation { amplitude, frequency, axis, ramp_time } = motion else {
-        return [Vector3::zeros(); 3];
+    let (amplitude, frequency, axis, ramp_time) = match motion {
+        Motion::HarmonicRotation { amplitude, frequency, axis, ramp_time } => (amplitude, frequency, axis, ramp_time),
+        Motion::Table { rows, interpolation } => {
+            let c = table(rows, *interpolation, t);
+            return [3, 6, 9].map(|k| Vector3::new(c[k], c[k + 1], c[k + 2]));
+        }
+        _ => return [Vector3::zeros(); 3],
     };
     let (omega, a) = (2.0 * PI * frequency, amplitude.to_radians());
     let [r, dr, ddr] = ramp_derivatives(t, *ramp_time);
@@ -82,8 +90,10 @@ fn ramp(t: f64, duration: f64) -> f64 {
 /// Linear interpolation between rows, or each row held over (t_k, t_k+1]: a co-simulation
 /// master sets an input at the start of a communication step and holds it to the step's end, so
 /// the step ending at t_k+1 still sees row k.
-fn table(rows: &[[f64; 4]], interpolation: Interpolation, t: f64) -> Vector3<f64> {
-    let row = |r: &[f64; 4]| Vector3::new(r[1], r[2], r[3]);
+/// The columns after the time: the acceleration's three and, when a row has them, the angles',
+/// the angular velocity's and the angular acceleration's (0 where a row stops at 4).
+fn table(rows: &[Vec<f64>], interpolation: Interpolation, t: f64) -> [f64; 12] {
+    let row = |r: &[f64]| -> [f64; 12] { std::array::from_fn(|k| r.get(k + 1).copied().unwrap_or(0.0)) };
     let after = match interpolation {
         Interpolation::Hold => rows.partition_point(|r| r[0] < t),
         Interpolation::Linear => rows.partition_point(|r| r[0] <= t),
@@ -99,7 +109,8 @@ fn table(rows: &[[f64; 4]], interpolation: Interpolation, t: f64) -> Vector3<f64
         Interpolation::Hold => row(a),
         Interpolation::Linear => {
             let s = (t - a[0]) / (b[0] - a[0]);
-            row(a) * (1.0 - s) + row(b) * s
+            let (a, b) = (row(a), row(b));
+            std::array::from_fn(|k| a[k] * (1.0 - s) + b[k] * s)
         }
     }
 }
@@ -141,7 +152,7 @@ mod tests {
 
     #[test]
     fn table_interpolates_and_holds() {
-        let rows = vec![[0.0, 0.0, 0.0, 0.0], [1.0, 2.0, 0.0, -4.0]];
+        let rows = vec![vec![0.0, 0.0, 0.0, 0.0], vec![1.0, 2.0, 0.0, -4.0]];
         let lin = Motion::Table { rows: rows.clone(), interpolation: Interpolation::Linear };
         let hold = Motion::Table { rows, interpolation: Interpolation::Hold };
         assert_eq!(tank_acceleration(&lin, 0.25), Vector3::new(0.5, 0.0, -1.0));
@@ -149,5 +160,26 @@ mod tests {
         assert_eq!(tank_acceleration(&hold, 1.0), Vector3::zeros());
         assert_eq!(tank_acceleration(&hold, 1.0 + 1e-12), Vector3::new(2.0, 0.0, -4.0));
         assert_eq!(tank_acceleration(&lin, 5.0), Vector3::new(2.0, 0.0, -4.0));
+    }
+
+    /// A table of 13 columns turns the tank as well: its angular columns interpolate and hold
+    /// as the acceleration's do; one of 4 leaves it unturned.
+    #[test]
+    fn a_table_with_angular_columns_turns_the_tank() {
+        let row = |t: f64, v: f64| {
+            let mut r = vec![t, 0.0, 0.0, 0.0];
+            r.extend([0.0, v, 0.0, 0.0, 2.0 * v, 0.0, 0.0, 4.0 * v, 0.0]);
+            r
+        };
+        let lin = Motion::Table { rows: vec![row(0.0, 0.0), row(1.0, 0.4)], interpolation: Interpolation::Linear };
+        let [angle, rate, acceleration] = tank_rotation(&lin, 0.25);
+        assert_eq!(
+            (angle, rate, acceleration),
+            (Vector3::new(0.0, 0.1, 0.0), Vector3::new(0.0, 0.2, 0.0), Vector3::new(0.0, 0.4, 0.0))
+        );
+        let hold = Motion::Table { rows: vec![row(0.0, 0.0), row(1.0, 0.4)], interpolation: Interpolation::Hold };
+        assert_eq!(tank_rotation(&hold, 0.99)[0], Vector3::zeros());
+        let plain = Motion::Table { rows: vec![vec![0.0, 1.0, 0.0, 0.0]], interpolation: Interpolation::Hold };
+        assert_eq!(tank_rotation(&plain, 0.5), [Vector3::zeros(); 3]);
     }
 }

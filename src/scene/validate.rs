@@ -278,6 +278,13 @@ impl Scene {
                 if rows.is_empty() {
                     return Err(invalid("motion.rows", "[]", "needs at least one row [t, a_x, a_y, a_z]"));
                 }
+                if let Some(row) = rows.iter().find(|r| r.len() != rows[0].len() || ![4, 13].contains(&r.len())) {
+                    return Err(invalid(
+                        "motion.rows",
+                        format!("a row of {} columns", row.len()),
+                        "every row needs [t, a_x, a_y, a_z] (4 columns) or those and the angles, angular velocity and angular acceleration, each x, y, z (13)",
+                    ));
+                }
                 if rows.iter().flatten().any(|v| !v.is_finite()) {
                     return Err(invalid("motion.rows", "non-finite entry", "must be finite"));
                 }

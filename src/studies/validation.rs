@@ -146,7 +146,8 @@ pub struct PitchResponse {
 }
 
 /// Runs a 2D scene whose motion is a harmonic rotation about y, with the pivot at x = L/2, and
-/// fits the moment about the pivot at the forcing frequency over the run's second half.
+/// fits the moment about the pivot at the forcing frequency over the run's second half, the
+/// free first mode that the ramp starts (at linear theory's omega_1) fitted out beside it.
 pub fn pitch_response(scene: &Scene) -> Result<PitchResponse, SolverError> {
     let Motion::HarmonicRotation { amplitude, frequency, .. } = scene.motion else {
         panic!("the pitch response needs a harmonic rotation");
@@ -155,9 +156,10 @@ pub fn pitch_response(scene: &Scene) -> Result<PitchResponse, SolverError> {
     let samples = sample::<2, _>(scene, |s| (s.time(), observer.observe(s).instant.moment.y))?;
     let (t, moment): (Vec<f64>, Vec<f64>) = samples.into_iter().unzip();
     let omega = 2.0 * std::f64::consts::PI * frequency;
-    let (in_phase, quadrature) =
-        analysis::harmonic_components(&t, &moment, omega, 0.5 * scene.output.end_time).expect("enough samples");
     let (l, h, g, p_z) = (scene.tank.length, scene.fill.height, vertical_gravity(scene), scene.tank.reference_point[2]);
+    let omega_1 = reference::sloshing_frequency(1, l, h, g, 0.0);
+    let (in_phase, quadrature) =
+        analysis::forced_components(&t, &moment, omega, omega_1, 0.5 * scene.output.end_time).expect("enough samples");
     let per_radian = reference::pitch_moment_per_radian(l, h, p_z, g, scene.fluid.density, omega, 200);
     Ok(PitchResponse { in_phase, quadrature, expected: per_radian * amplitude.to_radians() * scene.tank.width })
 }
