@@ -41,7 +41,8 @@ fn a_layer_in_a_pitched_tank_is_level_in_the_world() {
 /// line, below the first resonance (Omega = 0.5 omega_1, 16 periods) and above it (1.3 omega_1,
 /// 12 periods), at L/20: the moment about the pivot in phase with the pitch, the free first mode
 /// fitted out, against linear potential theory (eq. 85) within 5 % (measured -3.2 % and +3.3 %).
-/// About the floor's centre the 1.3 omega_1 case reads about +15 %, not understood yet
+/// About the floor's centre, where the theory is three times steeper, the 1.3 omega_1 case
+/// needs L/40 (+15 % at L/20, +1.95 % at L/40), as forced surge above resonance does
 /// (docs/validation.md section 9).
 #[test]
 fn the_pitch_moment_is_linear_theorys() {
