@@ -13,7 +13,7 @@ use crate::sph::neighbours::CellGrid;
 use crate::sph::timestep::{Limit, Limits};
 use nalgebra::{SVector, Vector3};
 
-/// The liquid's loads on the tank, world axes.
+/// The liquid's loads on the tank, tank axes (world axes are R times them, eq. 82).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TankLoads {
     /// Total force of the liquid on the tank [N].
@@ -27,7 +27,7 @@ pub struct TankLoads {
     pub sloshing_moment: Vector3<f64>,
 }
 
-/// One output row. Forces and moments act on the tank, world axes; in 2D every extensive
+/// One output row. Forces and moments act on the tank, tank axes; in 2D every extensive
 /// quantity is per unit width times `tank.width`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Diagnostics {

@@ -230,7 +230,7 @@ impl<const D: usize> Solver<D> {
                 k.angular_velocity.as_slice(),
                 k.angular_acceleration.as_slice()
             )
-        } else if let Some(components) = k.out_of_plane().filter(|_| D == 2) {
+        } else if let Some(components) = (D == 2).then(|| k.out_of_plane()).flatten() {
             format!("a 2D slice turns about y only, but {components}")
         } else {
             return Ok(());

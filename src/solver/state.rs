@@ -8,7 +8,7 @@ use crate::sph::timestep::{Limit, Limits};
 use nalgebra::{Matrix3, SVector, Vector3};
 use serde::{Deserialize, Serialize};
 
-/// Force and moment the liquid exerts on the tank through the wall interactions, world axes
+/// Force and moment the liquid exerts on the tank through the wall interactions, tank axes
 /// (per unit width in 2D).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Loads {
