@@ -23,7 +23,7 @@ use figure::{Curve, Panel};
 use plotters::style::RGBColor;
 use slosh::cosim::coupling::{self, CoupledTank, CouplingError, Implicit, Input, Run, Scheme};
 use slosh::cosim::fmu_tank::{self, FmuTank};
-use slosh::cosim::oscillator::{Forcing, Oscillator, Structure};
+use slosh::cosim::oscillator::{Forcing, Motion, Oscillator, Structure};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -112,14 +112,15 @@ impl CoupledTank for Guarded {
     fn output_names(&self) -> Vec<String> {
         self.tank.output_names()
     }
-    fn set_acceleration(&mut self, acceleration: f64, rate: f64) -> Result<(), CouplingError> {
+    fn set_motion(&mut self, motion: &Motion, rate: &Motion) -> Result<(), CouplingError> {
+        let acceleration = motion.acceleration;
         if acceleration.abs() > self.limit {
             return Err(CouplingError::Tank(format!(
                 "diverged: tank acceleration {acceleration:e} m/s^2, beyond {:e}",
                 self.limit
             )));
         }
-        self.tank.set_acceleration(acceleration, rate)
+        self.tank.set_motion(motion, rate)
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), CouplingError> {
         self.tank.do_step(t, h)

@@ -9,9 +9,9 @@ mod packaged_fmu;
 
 use slosh::cosim::analysis;
 use slosh::cosim::coupling::{self, Implicit, Input, NoTank, Run, Scheme};
-use slosh::cosim::fmu_tank::{self, FmuTank};
+use slosh::cosim::fmu_tank::{self, Dof, FmuTank};
 use slosh::cosim::oscillator::{Forcing, Oscillator, Structure};
-use slosh::studies::reference;
+use slosh::studies::reference::{self, PitchedLayer};
 use std::path::{Path, PathBuf};
 
 const DX: f64 = 3e-4;
@@ -28,24 +28,23 @@ fn parameters(extra: &[(&str, f64)]) -> Vec<(String, f64)> {
     [("numerics.dx", DX), ("numerics.threads", 1.0)].iter().chain(extra).map(|(n, v)| (n.to_string(), *v)).collect()
 }
 
-/// With no liquid (fill.height = 0) the tank exerts no force and the coupled free decay is the
-/// bare structure's: its fit gives the analytic damped frequency omega_n sqrt(1 - zeta^2) and
-/// lambda / omega_d = zeta / sqrt(1 - zeta^2), to the 0.1 % of the issue (Newmark's period
-/// error at this step is (omega h)^2 / 12 = 0.03 %).
-#[test]
-fn an_empty_tank_leaves_the_structures_free_decay() {
-    let fmu = packaged("empty");
+/// With no liquid (fill.height = 0) the tank exerts no load and the coupled free decay from x0
+/// is the bare structure's: its fit gives the analytic damped frequency omega_n sqrt(1 - zeta^2)
+/// and lambda / omega_d = zeta / sqrt(1 - zeta^2), to the 0.1 % of the issues (Newmark's period
+/// error at this step is (omega h)^2 / 12 = 0.03 % at the seed's omega_n).
+fn empty_tank_free_decay(name: &str, structure: Structure, dof: Dof, x0: f64) {
+    let fmu = packaged(name);
     // Without liquid the Mach rule gives c0 = 0: the sound speed is given, that of the default fill.
     let c0 = 10.0 * (9.81f64 * 3.6e-3).sqrt();
     let end_time = 0.5;
-    let mut tank =
-        FmuTank::load(&fmu, &parameters(&[("fill.height", 0.0), ("fluid.sound_speed", c0)]), end_time).unwrap();
-    let structure = Structure::seed();
+    let mut tank = FmuTank::load(&fmu, &parameters(&[("fill.height", 0.0), ("fluid.sound_speed", c0)]), end_time)
+        .and_then(|tank| tank.with_dof(dof))
+        .unwrap();
     let oscillator = Oscillator::new(structure, Forcing::None);
-    let run = coupling::run(&oscillator, &mut tank, X0, 0.0, STEP, end_time, Scheme::Explicit)
+    let run = coupling::run(&oscillator, &mut tank, x0, 0.0, STEP, end_time, Scheme::Explicit)
         .and_then(Run::completed)
         .unwrap();
-    assert!(run.samples.iter().all(|s| s.force == 0.0), "an empty tank pushes with no force");
+    assert!(run.samples.iter().all(|s| s.force == 0.0), "an empty tank pushes with no load");
     let (omega, ratio) = run.damped_frequency().unwrap();
     let (omega_n, zeta) = (structure.natural_frequency(), structure.damping_ratio());
     let root = (1.0 - zeta * zeta).sqrt();
@@ -57,6 +56,21 @@ fn an_empty_tank_leaves_the_structures_free_decay() {
     assert!((omega / (omega_n * root) - 1.0).abs() < 1e-3, "omega_d {omega}, analytic {}", omega_n * root);
     assert!((ratio / (zeta / root) - 1.0).abs() < 1e-3, "lambda / omega_d {ratio}, analytic {}", zeta / root);
     std::fs::remove_dir_all(fmu.parent().unwrap()).ok();
+}
+
+#[test]
+fn an_empty_tank_leaves_the_structures_free_decay() {
+    empty_tank_free_decay("empty", Structure::seed(), Dof::Translation, X0);
+}
+
+/// Issue 14, validation 5: the same for a rotational structure pitching the tank about its
+/// pivot, hung as a pendulum (I = 1e-3 kg m^2, k = 2 N m/rad, m g l = 0.5 N m, zeta = 0.3 %:
+/// omega_n = sqrt((k + m g l) / I) = 50 rad/s). From 1 mrad the pendulum's sin(phi) lowers
+/// omega_n by (m g l / (k + m g l)) phi_0^2 / 16 = 1.25e-8.
+#[test]
+fn an_empty_tank_leaves_the_rotational_structures_free_decay() {
+    let structure = Structure::from_damping_ratio(1e-3, 2.0, 0.003, 0.0).with_pendulum(0.5);
+    empty_tank_free_decay("empty-rotation", structure, Dof::Rotation, 1e-3);
 }
 
 /// The largest |x_a - x_b| over the common samples of two runs.
@@ -177,6 +191,17 @@ fn a_ramped_input_makes_the_implicit_coupling_second_order() {
     std::fs::remove_dir_all(fmu.parent().unwrap()).ok();
 }
 
+/// The two damped modes (omega, lambda / omega) of the structure's explicitly coupled free
+/// decay from x0, by the matrix pencil method on every second sample.
+fn free_decay_modes(tank: &mut FmuTank, structure: Structure, x0: f64, end_time: f64) -> Vec<(f64, f64)> {
+    let oscillator = Oscillator::new(structure, Forcing::None);
+    let run =
+        coupling::run(&oscillator, tank, x0, 0.0, STEP, end_time, Scheme::Explicit).and_then(Run::completed).unwrap();
+    let decimation = 2;
+    let x: Vec<f64> = run.displacements().into_iter().step_by(decimation).collect();
+    analysis::damped_modes(&x, decimation as f64 * STEP, 2).unwrap()
+}
+
 /// Issue 4, validation 3: a structure tuned to the tank's first sloshing mode, with the mode's
 /// mass 5 % of the structure and liquid, rings in two modes whose frequencies are those of the
 /// 2-DOF equivalent mechanical model (linear sloshing theory's m_1 and omega_1 of the same tank)
@@ -215,19 +240,52 @@ fn a_tuned_tank_splits_the_resonance_as_the_two_dof_model() {
         omega_1,
         (zeta_1, zeta_walls),
     );
-    let oscillator = Oscillator::new(Structure::from_damping_ratio(mass, stiffness, 0.0, 0.0), Forcing::None);
-    let x0 = 5e-5;
-    let run = coupling::run(&oscillator, &mut tank, x0, 0.0, STEP, end_time, Scheme::Explicit)
-        .and_then(Run::completed)
-        .unwrap();
-    let decimation = 2;
-    let x: Vec<f64> = run.displacements().into_iter().step_by(decimation).collect();
-    let modes = analysis::damped_modes(&x, decimation as f64 * STEP, 2).unwrap();
+    let modes = free_decay_modes(&mut tank, Structure::from_damping_ratio(mass, stiffness, 0.0, 0.0), 5e-5, end_time);
     println!(
         "M = {mass:e} kg, K = {stiffness} N/m, m_1 = {sloshing_mass:e} kg; 2-DOF model {lower} and {upper} rad/s; with the theory's zeta_1 = {zeta_1} (omega_n, zeta) {damped:?}; coupled SPH {modes:?} (omega, lambda / omega)"
     );
     for ((omega, _), (expected, _)) in modes.iter().zip(damped) {
         assert!((omega / expected - 1.0).abs() < 0.02, "coupled mode at {omega} rad/s, 2-DOF model {expected} rad/s");
+    }
+    std::fs::remove_dir_all(fmu.parent().unwrap()).ok();
+}
+
+/// Issue 14, validation 5: a rotational structure pitching the gravity tank about the centre of
+/// its floor, its inertia ten times the frozen liquid's about that pivot, tuned to the first
+/// mode (`PitchedLayer::tuned_stiffness`: with the liquid's potential-flow inertia and
+/// hydrostatic moment, the sloshing modes left out, it rings at omega_1), rings in
+/// two modes whose frequencies are those of the pitch's equivalent mechanical model (eq. 86, the
+/// modal equations of eq. 85) within 3 %, its first mode damped and lowered as in the
+/// translational test above. Released from phi_0 = 0.02 rad, whose tilt of gravity forces the
+/// liquid as the translational test's x0 does (g phi_0 against K x0 / M).
+#[test]
+fn a_tuned_pitching_tank_splits_the_resonance_as_the_pitch_model() {
+    let fmu = packaged("tuned-pitch");
+    let (length, depth, g) = (7.2e-3, 3.6e-3, 9.81);
+    let end_time = 1.5;
+    let tank_parameters: Vec<_> = GRAVITY_TANK
+        .into_iter()
+        .chain([("tank.reference_point.x", 0.5 * length), ("tank.reference_point.z", 0.0)])
+        .collect();
+    let mut tank = FmuTank::load(&fmu, &parameters(&tank_parameters), end_time)
+        .and_then(|tank| tank.with_dof(Dof::Rotation))
+        .unwrap();
+    let liquid_mass = tank.liquid_mass().unwrap();
+    let density_width = tank.real("fluid.density").unwrap() * tank.real("tank.width").unwrap();
+    let layer = PitchedLayer::new(length, depth, 0.0, g, 40);
+    let inertia = 10.0 * reference::frozen_pitch_inertia(liquid_mass, length, depth, 0.0);
+    let stiffness = layer.tuned_stiffness(inertia, density_width);
+    let scene = fmu_tank::scene_of(&parameters(&tank_parameters)).unwrap();
+    let resolved = scene.resolve();
+    let sloshing_damping = (resolved.physical_damping_ratio(&scene), resolved.wall_damping_ratio(&scene));
+    let model = reference::pitched_damper_modes((inertia, stiffness, 0.0), &layer, density_width, sloshing_damping);
+    let modes =
+        free_decay_modes(&mut tank, Structure::from_damping_ratio(inertia, stiffness, 0.0, 0.0), 0.02, end_time);
+    println!(
+        "I = {inertia:e} kg m^2 (10 I_frozen), k = {stiffness:e} N m/rad; pitch model (omega_n, zeta) {model:?}; coupled SPH {modes:?} (omega, lambda / omega)"
+    );
+    for ((omega, _), (expected, _)) in modes.iter().zip(model) {
+        assert!((omega / expected - 1.0).abs() < 0.03, "coupled mode at {omega} rad/s, pitch model {expected} rad/s");
     }
     std::fs::remove_dir_all(fmu.parent().unwrap()).ok();
 }

@@ -3,12 +3,12 @@
 //! is a trait object so that the master knows nothing of FMI.
 //!
 //! Per communication step [t, t + h]:
-//! - explicit (sequential staggered): the tank gets the structure's absolute acceleration at t,
+//! - explicit (sequential staggered): the tank gets the structure's absolute motion at t,
 //!   steps, and its force at t + h drives the structure's step;
 //! - implicit: the interface force over the step is iterated to a fixed point, the tank rolled
 //!   back to t before each retry, with Aitken's dynamic relaxation.
 
-use crate::cosim::oscillator::{Oscillator, StepError, StructureState};
+use crate::cosim::oscillator::{Motion, Oscillator, StepError, StructureState};
 
 #[derive(Clone, Debug, thiserror::Error)]
 pub enum CouplingError {
@@ -22,17 +22,20 @@ pub enum CouplingError {
     NotConverged { t: f64, iterations: usize, residual: f64 },
 }
 
-/// What the master needs of the tank: one horizontal input (the tank's acceleration along x),
-/// one horizontal force out, a few outputs to record, and a roll-back point.
+/// What the master needs of the tank: the motion of the structure's one coordinate in (a
+/// translation along x or a rotation about y), the liquid's generalized force on that
+/// coordinate out (a force or a moment), a few outputs to record, and a roll-back point.
 pub trait CoupledTank {
     /// Names of the values `outputs` returns, in order.
     fn output_names(&self) -> Vec<String>;
-    /// The tank's acceleration at the communication point t and its rate over the coming step:
-    /// the tank is to move with a(s) = acceleration + rate (s - t) until t + h.
-    fn set_acceleration(&mut self, acceleration: f64, rate: f64) -> Result<(), CouplingError>;
+    /// The structure's motion at the communication point t and its rate over the coming step:
+    /// the tank is to move with each component c(s) = c + rate (s - t) until t + h (a tank
+    /// driven by the acceleration alone reads only that).
+    fn set_motion(&mut self, motion: &Motion, rate: &Motion) -> Result<(), CouplingError>;
     /// Advances the tank from t to t + h.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), CouplingError>;
-    /// Force of the liquid on the tank along x [N].
+    /// Generalized force of the liquid on the structure's coordinate: the force along x [N], or
+    /// the moment about the pivot [N m].
     fn force(&mut self) -> Result<f64, CouplingError>;
     fn outputs(&mut self) -> Result<Vec<f64>, CouplingError>;
     /// Remembers the present state, replacing the one remembered before.
@@ -48,7 +51,7 @@ impl CoupledTank for NoTank {
     fn output_names(&self) -> Vec<String> {
         Vec::new()
     }
-    fn set_acceleration(&mut self, _: f64, _: f64) -> Result<(), CouplingError> {
+    fn set_motion(&mut self, _: &Motion, _: &Motion) -> Result<(), CouplingError> {
         Ok(())
     }
     fn do_step(&mut self, _: f64, _: f64) -> Result<(), CouplingError> {
@@ -92,15 +95,15 @@ impl Default for Implicit {
     }
 }
 
-/// The acceleration an implicit step gives the tank over [t, t + h]. The structure takes the
+/// The motion an implicit step gives the tank over [t, t + h]. The structure takes the
 /// interface force as its force at t + h, so each input is second order in h with its own
 /// interface force and first order with the other (docs/coupling.md, examples/coupling_order.rs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Input {
-    /// The structure's acceleration at t + h, held over the step (zero-order hold): the tank's
+    /// The structure's motion at t + h, held over the step (zero-order hold): the tank's
     /// answer is then centred on t + h / 2, as is the step's mean force (`force.x`).
     Hold,
-    /// A linear ramp from the acceleration at t to that at t + h, through the FMU's input
+    /// A linear ramp from the motion at t to that at t + h, through the FMU's input
     /// derivatives (fmi2SetRealInputDerivatives): pairs with the force at t + h
     /// (`force_instant.x`).
     Ramp,
@@ -234,7 +237,7 @@ fn explicit_step(
     t: f64,
     h: f64,
 ) -> Result<(StructureState, f64, usize), CouplingError> {
-    tank.set_acceleration(oscillator.absolute_acceleration(state, t), 0.0)?;
+    tank.set_motion(&oscillator.absolute_motion(state, t), &Motion::default())?;
     tank.do_step(t, h)?;
     let force = tank.force()?;
     Ok((structure_step(oscillator, state, t, h, force)?, force, 1))
@@ -242,7 +245,7 @@ fn explicit_step(
 
 /// Fixed-point iteration on the interface force F of the step, predicted by the force at t.
 /// Each iterate steps the structure with F; the tank, rolled back to t, steps with the
-/// structure's acceleration at t + h, and returns F_tank; the residual r = F_tank - F updates
+/// structure's motion at t + h, and returns F_tank; the residual r = F_tank - F updates
 /// F += omega r. The end-of-step acceleration makes the converged step the monolithic Newmark
 /// step of structure and tank for a tank whose force follows its acceleration at once (an added
 /// mass). The liquid responds to the whole acceleration history: each `Input` gives it to
@@ -261,16 +264,16 @@ fn implicit_step(
     let mut relaxation = settings.initial_relaxation;
     let mut previous_residual = None;
     let mut residual = f64::NAN;
-    let start = oscillator.absolute_acceleration(state, t);
+    let start = oscillator.absolute_motion(state, t);
     for iteration in 1..=settings.max_iterations {
         let trial = structure_step(oscillator, state, t, h, force)?;
         if iteration > 1 {
             tank.restore_state()?;
         }
-        let end = oscillator.absolute_acceleration(&trial, t + h);
+        let end = oscillator.absolute_motion(&trial, t + h);
         match settings.input {
-            Input::Hold => tank.set_acceleration(end, 0.0)?,
-            Input::Ramp => tank.set_acceleration(start, (end - start) / h)?,
+            Input::Hold => tank.set_motion(&end, &Motion::default())?,
+            Input::Ramp => tank.set_motion(&start, &start.ramp_to(&end, h))?,
         }
         tank.do_step(t, h)?;
         let tank_force = tank.force()?;
@@ -312,8 +315,8 @@ mod tests {
         fn output_names(&self) -> Vec<String> {
             vec!["acceleration".into()]
         }
-        fn set_acceleration(&mut self, acceleration: f64, rate: f64) -> Result<(), CouplingError> {
-            (self.acceleration, self.rate) = (acceleration, rate);
+        fn set_motion(&mut self, motion: &Motion, rate: &Motion) -> Result<(), CouplingError> {
+            (self.acceleration, self.rate) = (motion.acceleration, rate.acceleration);
             Ok(())
         }
         fn do_step(&mut self, _: f64, h: f64) -> Result<(), CouplingError> {

@@ -5,6 +5,7 @@
 
 use crate::cosim::coupling::{CoupledTank, CouplingError};
 use crate::cosim::fmi2_slave::Slave;
+use crate::cosim::oscillator::Motion;
 use crate::fmi::variables::Values;
 use crate::scene::Scene;
 use fmi::fmi2::import::Fmi2Import;
@@ -16,25 +17,68 @@ use std::path::Path;
 pub const INSTANCE_NAME: &str = "tank";
 
 /// The FMU outputs recorded beside the structure's state.
-pub const RECORDED_OUTPUTS: [&str; 7] = [
+pub const RECORDED_OUTPUTS: [&str; 10] = [
     "force.x",
     "force_instant.x",
     "sloshing_force.x",
+    "moment.y",
+    "moment_instant.y",
+    "sloshing_moment.y",
     "kinetic_energy",
     "probe_left.elevation",
     "probe_right.elevation",
     "solver.dt",
 ];
 
-/// The output that drives the structure: the force's mean over the communication step, the
-/// impulse the liquid gave the tank over it divided by the step (docs/coupling.md).
+/// The output that drives a translating structure: the force's mean over the communication
+/// step, the impulse the liquid gave the tank over it divided by the step (docs/coupling.md).
 pub const INTERFACE_FORCE: &str = "force.x";
+
+/// The structure's coordinate the tank rides on: which FMU inputs its motion drives and which
+/// output is the load on it (docs/coupling.md).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Dof {
+    /// x along the tank's x axis: its acceleration is `tank.acceleration.x`, the load `force.x`.
+    #[default]
+    Translation,
+    /// The pitch phi about the tank's y axis through the pivot `tank.reference_point`: phi,
+    /// phi' and phi'' are `tank.angle.y`, `tank.angular_velocity.y` and
+    /// `tank.angular_acceleration.y`, the load `moment.y` (the step's mean, about the pivot).
+    Rotation,
+}
+
+impl Dof {
+    /// The FMU inputs the motion drives.
+    fn inputs(self) -> &'static [&'static str] {
+        match self {
+            Dof::Translation => &["tank.acceleration.x"],
+            Dof::Rotation => &["tank.angle.y", "tank.angular_velocity.y", "tank.angular_acceleration.y"],
+        }
+    }
+
+    /// The components of a motion (or of its rate) that go to `inputs`, in their order.
+    fn values(self, motion: &Motion) -> Vec<f64> {
+        match self {
+            Dof::Translation => vec![motion.acceleration],
+            Dof::Rotation => vec![motion.displacement, motion.velocity, motion.acceleration],
+        }
+    }
+
+    /// The output that drives the structure by default: the step's mean load.
+    pub fn interface_load(self) -> &'static str {
+        match self {
+            Dof::Translation => INTERFACE_FORCE,
+            Dof::Rotation => "moment.y",
+        }
+    }
+}
 
 pub struct FmuTank {
     instance: Slave,
     /// Declared after the instance so that it drops after it: it owns the unpacked FMU.
     import: Fmi2Import,
-    acceleration: u32,
+    dof: Dof,
+    inputs: Vec<u32>,
     force: u32,
     outputs: Vec<u32>,
 }
@@ -67,7 +111,8 @@ impl FmuTank {
         instance.initialise(0.0, stop_time).map_err(tank_error)?;
         let vr = |name: &str| value_reference(&import, name);
         Ok(Self {
-            acceleration: vr("tank.acceleration.x")?,
+            dof: Dof::Translation,
+            inputs: vec![vr("tank.acceleration.x")?],
             force: vr(INTERFACE_FORCE)?,
             outputs: RECORDED_OUTPUTS.iter().map(|name| vr(name)).collect::<Result<_, _>>()?,
             instance,
@@ -75,7 +120,16 @@ impl FmuTank {
         })
     }
 
-    /// Drives the structure with another Real output than `INTERFACE_FORCE` (e.g.
+    /// Rides the structure's coordinate `dof` (a translation after `load`), driven by its
+    /// `Dof::interface_load`.
+    pub fn with_dof(mut self, dof: Dof) -> Result<Self, CouplingError> {
+        self.inputs = dof.inputs().iter().map(|name| value_reference(&self.import, name)).collect::<Result<_, _>>()?;
+        self.force = value_reference(&self.import, dof.interface_load())?;
+        self.dof = dof;
+        Ok(self)
+    }
+
+    /// Drives the structure with another Real output than the dof's interface load (e.g.
     /// `force_instant.x`, the force at the communication point, to compare).
     pub fn with_interface_force(mut self, name: &str) -> Result<Self, CouplingError> {
         self.force = value_reference(&self.import, name)?;
@@ -140,14 +194,17 @@ impl CoupledTank for FmuTank {
         RECORDED_OUTPUTS.iter().map(|s| s.to_string()).collect()
     }
 
-    fn set_acceleration(&mut self, acceleration: f64, rate: f64) -> Result<(), CouplingError> {
-        let vr = [self.acceleration];
-        self.instance.set_real(&vr, &[acceleration]).map_err(|e| tank_error(format!("{e} (tank.acceleration.x)")))?;
+    fn set_motion(&mut self, motion: &Motion, rate: &Motion) -> Result<(), CouplingError> {
+        let inputs = || self.dof.inputs().join(", ");
+        self.instance
+            .set_real(&self.inputs, &self.dof.values(motion))
+            .map_err(|e| tank_error(format!("{e} ({})", inputs())))?;
         // A held input needs no call: the FMU drops the rates after each step.
-        if rate != 0.0 {
+        let rates = self.dof.values(rate);
+        if rates.iter().any(|&r| r != 0.0) {
             self.instance
-                .set_input_rates(&vr, &[rate])
-                .map_err(|e| tank_error(format!("{e} (tank.acceleration.x)")))?;
+                .set_input_rates(&self.inputs, &rates)
+                .map_err(|e| tank_error(format!("{e} ({})", inputs())))?;
         }
         Ok(())
     }

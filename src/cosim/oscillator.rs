@@ -3,11 +3,16 @@
 //! (docs/formulation.md eqs. 37-38) with a Newton iteration on the end-of-step acceleration for the nonlinear
 //! C2 term.
 //!
+//! The coordinate is a translation or a rotation (issue 14): for a rotation x is the pitch angle
+//! phi [rad] about the pivot, M the inertia I [kg m^2], K, C1 and C2 the torsional stiffness and
+//! dashpots and the force a moment, I phi'' + c phi' + k phi + m g l sin(phi) = M_sph + M_ext, where
+//! m g l (`Structure::pendulum`) is the gravity stiffness of a pendulum-like structure.
+//!
 //! Harmonic base motion y(t) = Y sin(Omega t) is written in the relative coordinate x = x_abs - y
 //! (spring and dashpots connect the mass to the moving base): M x'' + C1 x' + C2 |x'| x' + K x =
 //! F_sph - M y''(t), i.e. the equivalent force -M y'' = M Y Omega^2 sin(Omega t). The tank rides
-//! on the mass, so the acceleration it sees is the absolute one, x'' + y''
-//! (`absolute_acceleration`).
+//! on the mass, so the motion it rides is the absolute one, x + y and its derivatives
+//! (`absolute_motion`).
 
 use crate::sph::newmark::Newmark;
 use nalgebra::Vector1;
@@ -27,6 +32,9 @@ pub struct Structure {
     pub linear_damping: f64,
     /// C2 [N s^2/m^2], quadratic damping C2 |x'| x'
     pub quadratic_damping: f64,
+    /// m g l [N m] of a rotational structure hanging as a pendulum: the restoring moment
+    /// m g l sin(phi) beside K phi. 0 for a translation.
+    pub pendulum: f64,
 }
 
 impl Structure {
@@ -37,22 +45,40 @@ impl Structure {
 
     /// C1 from the damping ratio zeta of the linear oscillator: C1 = 2 zeta sqrt(K M).
     pub fn from_damping_ratio(mass: f64, stiffness: f64, damping_ratio: f64, quadratic_damping: f64) -> Self {
-        Self { mass, stiffness, linear_damping: 2.0 * damping_ratio * (stiffness * mass).sqrt(), quadratic_damping }
+        let linear_damping = 2.0 * damping_ratio * (stiffness * mass).sqrt();
+        Self { mass, stiffness, linear_damping, quadratic_damping, pendulum: 0.0 }
     }
 
-    /// Undamped natural frequency omega_n = sqrt(K / M).
+    /// The same structure hung as a pendulum of gravity stiffness m g l, C1 raised to keep its
+    /// damping ratio at the stiffer small-angle frequency.
+    pub fn with_pendulum(self, pendulum: f64) -> Self {
+        let damped = Self { pendulum, ..self };
+        Self { linear_damping: 2.0 * self.damping_ratio() * (damped.small_stiffness() * self.mass).sqrt(), ..damped }
+    }
+
+    /// The stiffness of small motions: K + m g l.
+    fn small_stiffness(&self) -> f64 {
+        self.stiffness + self.pendulum
+    }
+
+    /// Undamped natural frequency of small motions, omega_n = sqrt((K + m g l) / M).
     pub fn natural_frequency(&self) -> f64 {
-        (self.stiffness / self.mass).sqrt()
+        (self.small_stiffness() / self.mass).sqrt()
     }
 
-    /// zeta = C1 / (2 sqrt(K M)).
+    /// zeta = C1 / (2 sqrt((K + m g l) M)).
     pub fn damping_ratio(&self) -> f64 {
-        self.linear_damping / (2.0 * (self.stiffness * self.mass).sqrt())
+        self.linear_damping / (2.0 * (self.small_stiffness() * self.mass).sqrt())
     }
 
-    /// Internal (spring and dashpot) force C1 v + C2 |v| v + K x.
+    /// Internal (spring, pendulum and dashpot) force C1 v + C2 |v| v + K x + m g l sin(x).
     fn internal_force(&self, x: f64, v: f64) -> f64 {
-        self.linear_damping * v + self.quadratic_damping * v.abs() * v + self.stiffness * x
+        self.linear_damping * v + self.quadratic_damping * v.abs() * v + self.stiffness * x + self.pendulum * x.sin()
+    }
+
+    /// d(internal force)/dx = K + m g l cos(x).
+    fn tangent_stiffness(&self, x: f64) -> f64 {
+        self.stiffness + self.pendulum * x.cos()
     }
 
     /// Acceleration that satisfies the equation of motion at (x, v) under the force f:
@@ -94,11 +120,39 @@ impl Forcing {
 
     /// y''(t) = -Y Omega^2 sin(Omega t) for base motion, 0 otherwise.
     pub fn base_acceleration(&self, t: f64) -> f64 {
+        self.base_motion(t).acceleration
+    }
+
+    /// The base's displacement, velocity and acceleration: Y sin(Omega t) and its derivatives for
+    /// base motion, 0 otherwise.
+    pub fn base_motion(&self, t: f64) -> Motion {
         match self {
-            Forcing::HarmonicBase { amplitude, angular_frequency } => {
-                -amplitude * angular_frequency.powi(2) * (angular_frequency * t).sin()
-            }
-            _ => 0.0,
+            Forcing::HarmonicBase { amplitude, angular_frequency: w } => Motion {
+                displacement: amplitude * (w * t).sin(),
+                velocity: amplitude * w * (w * t).cos(),
+                acceleration: -amplitude * w * w * (w * t).sin(),
+            },
+            _ => Motion::default(),
+        }
+    }
+}
+
+/// The motion of the structure's coordinate the tank rides on (absolute: the base's included),
+/// or its rate of change over a communication step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Motion {
+    pub displacement: f64,
+    pub velocity: f64,
+    pub acceleration: f64,
+}
+
+impl Motion {
+    /// The rate of each component from `self` at t to `end` at t + h.
+    pub fn ramp_to(&self, end: &Motion, h: f64) -> Motion {
+        Motion {
+            displacement: (end.displacement - self.displacement) / h,
+            velocity: (end.velocity - self.velocity) / h,
+            acceleration: (end.acceleration - self.acceleration) / h,
         }
     }
 }
@@ -185,9 +239,14 @@ impl Oscillator {
         Some((amplitude * (omega * t - phase).sin(), amplitude * omega * (omega * t - phase).cos()))
     }
 
-    /// Absolute acceleration of the mass, the one the tank sees: x'' plus the base's y''.
-    pub fn absolute_acceleration(&self, state: &StructureState, t: f64) -> f64 {
-        state.a + self.forcing.base_acceleration(t)
+    /// Absolute motion of the mass, the one the tank rides: the state plus the base's motion.
+    pub fn absolute_motion(&self, state: &StructureState, t: f64) -> Motion {
+        let base = self.forcing.base_motion(t);
+        Motion {
+            displacement: state.x + base.displacement,
+            velocity: state.v + base.velocity,
+            acceleration: state.a + base.acceleration,
+        }
     }
 
     /// The state at t + h from the state at t, the equation of motion enforced at t + h under
@@ -217,11 +276,12 @@ impl Oscillator {
         for _ in 0..NEWTON_MAX_ITERATIONS {
             let (x_new, v_new) = at(a_new);
             // Residual of the equation of motion at t + h, R = M a + C1 v + C2 |v| v + K x - F,
-            // with x = x~ + beta h^2 a, v = v~ + gamma h a; dR/da = M + (C1 + 2 C2 |v|) gamma h + K beta h^2.
+            // with x = x~ + beta h^2 a, v = v~ + gamma h a;
+            // dR/da = M + (C1 + 2 C2 |v|) gamma h + (K + m g l cos x) beta h^2.
             let residual = s.mass * a_new + s.internal_force(x_new, v_new) - force;
             let slope = s.mass
                 + (s.linear_damping + 2.0 * s.quadratic_damping * v_new.abs()) * self.scheme.gamma * h
-                + s.stiffness * self.scheme.beta * h * h;
+                + s.tangent_stiffness(x_new) * self.scheme.beta * h * h;
             let update = residual / slope;
             a_new -= update;
             if !a_new.is_finite() {
@@ -333,7 +393,9 @@ mod tests {
         // absolute acceleration is 0 and its acceleration relative to the base is -y''.
         let state = oscillator.state_at(t, 0.0, 0.0, 0.0);
         assert!((state.a - y * w * w * (w * t).sin()).abs() < 1e-12);
-        assert!(oscillator.absolute_acceleration(&state, t).abs() < 1e-12);
+        let motion = oscillator.absolute_motion(&state, t);
+        assert!(motion.acceleration.abs() < 1e-12);
+        assert_eq!(motion.displacement, y * (w * t).sin());
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! Analytic solutions and experimental data the validation compares against
 //! (shared/reference/analytic.md, shared/reference/dam_break.md).
 
-use nalgebra::{Matrix2, Matrix4};
+use nalgebra::{DMatrix, Matrix2, Matrix4};
 use std::f64::consts::PI;
 
 /// omega_n of the n-th linear sloshing mode (eq. 68): the scene's estimate, which `auto` decides by.
@@ -60,12 +60,121 @@ pub fn tilted_layer_moment(mass: f64, g: f64, length: f64, depth: f64, theta: f6
     mass * g * ((z_c - pivot[1]) * theta.sin() + (x_c - pivot[0]) * theta.cos())
 }
 
+/// Eq. 85 in its modal form (docs/formulation.md): a layer of depth h in a 2D rectangular tank
+/// of length L pitched by a small theta about the pivot (L/2, p_z), in linear potential theory
+/// (the modal equations of Faltinsen & Timokha 2009, ch. 5, with the Stokes-Joukowski potential
+/// of the rectangle). Per unit width and density, the liquid's moment on the tank is
+/// M = g S theta - J theta'' - sum_n a_n beta_n'', each odd mode's amplitude following
+/// beta_n'' + omega_n^2 beta_n = omega_n^2 x_n theta - kappa_n psi_n theta''.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PitchedLayer {
+    /// g S = g (L^3 / 12 + L h (h / 2 - p_z)): the hydrostatic moment per radian [m^4 / s^2].
+    pub hydrostatic: f64,
+    /// J: the pitch inertia of the liquid in potential flow about the pivot [m^4].
+    pub inertia: f64,
+    /// The odd modes n = 1, 3, ..., lowest first.
+    pub modes: Vec<PitchedMode>,
+}
+
+/// One odd sloshing mode of `PitchedLayer`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PitchedMode {
+    /// omega_n^2 = g kappa_n [1/s^2]
+    pub frequency_squared: f64,
+    /// kappa_n = k_n tanh(k_n h) [1/m]
+    pub kappa: f64,
+    /// x_n = -4 L / (n^2 pi^2): the mode's forcing by the tilt of gravity [m]
+    pub tilt_forcing: f64,
+    /// psi_n: its forcing by the angular acceleration about the pivot [m^2]
+    pub pivot_forcing: f64,
+    /// a_n = (L / 2) (x_n + kappa_n psi_n) / kappa_n: its moment per unit amplitude [m^3]
+    pub moment_arm: f64,
+}
+
+impl PitchedLayer {
+    /// The model with the odd modes n < 2 `modes` and the potential's series to as many terms.
+    pub fn new(length: f64, depth: f64, pivot_height: f64, g: f64, modes: usize) -> Self {
+        let (l, h, a) = (length, depth, 0.5 * length);
+        // the pivot's height above the still surface
+        let z_p = pivot_height - h;
+        let odd = |count: usize| (0..count).map(|k| (2 * k + 1) as f64);
+        // the Stokes-Joukowski potential Psi = -x (z - z_p) + A_0 x + sum A_m sinh(mu_m x) cos(mu_m (z + h))
+        let a_0 = -h - 2.0 * z_p;
+        let mu = |m: f64| m * PI / h;
+        // A_m sinh(mu_m x) with A_m = -8 h / (m^2 pi^2 mu_m cosh(mu_m a)), written without overflow
+        let a_sinh = |m: f64, x: f64| {
+            let ratio =
+                ((mu(m) * (x.abs() - a)).exp() - (-mu(m) * (x.abs() + a)).exp()) / (1.0 + (-2.0 * mu(m) * a).exp());
+            -8.0 * h / (m * m * PI * PI * mu(m)) * ratio * x.signum()
+        };
+        let a_cosh_over_sinh = |m: f64| 1.0 / (mu(m) * a).tanh();
+        // J = integral of Psi dPsi/dn over the walls: twice the right wall's plus the floor's
+        let right_wall = -a * ((h + z_p).powi(3) - z_p.powi(3)) / 3.0 - a_0 * a * h * (0.5 * h + z_p)
+            + odd(modes).map(|m| a_sinh(m, a) * (-2.0 / (mu(m) * mu(m)))).sum::<f64>();
+        let floor = -z_p * l.powi(3) / 12.0
+            + odd(modes)
+                .map(|m| 2.0 * a_sinh(m, a) * (a * a_cosh_over_sinh(m) / mu(m) - 1.0 / (mu(m) * mu(m))))
+                .sum::<f64>();
+        let modes = odd(modes)
+            .map(|n| {
+                let k = n * PI / l;
+                let kappa = k * (k * h).tanh();
+                let tilt_forcing = -4.0 * l / (n * n * PI * PI);
+                let pivot_forcing = -pivot_height * tilt_forcing
+                    - 2.0 / l * odd(modes).map(|m| 16.0 * h / (m * m * PI * PI * (mu(m) * mu(m) + k * k))).sum::<f64>();
+                PitchedMode {
+                    frequency_squared: g * kappa,
+                    kappa,
+                    tilt_forcing,
+                    pivot_forcing,
+                    moment_arm: 0.5 * l * (tilt_forcing + kappa * pivot_forcing) / kappa,
+                }
+            })
+            .collect();
+        Self {
+            hydrostatic: g * (l.powi(3) / 12.0 + l * h * (0.5 * h - pivot_height)),
+            inertia: 2.0 * right_wall + floor,
+            modes,
+        }
+    }
+
+    /// The stiffness about the pivot that tunes a rotational structure of inertia I, carrying
+    /// this layer over a breadth `density_width` / rho, to the first mode: the structure with
+    /// the liquid's potential-flow inertia and hydrostatic moment, the sloshing modes left out,
+    /// rings at omega_1: k = (I + rho W J) omega_1^2 + rho W g S.
+    pub fn tuned_stiffness(&self, inertia: f64, density_width: f64) -> f64 {
+        let first = self.modes.first().map_or(0.0, |m| m.frequency_squared);
+        (inertia + density_width * self.inertia) * first + density_width * self.hydrostatic
+    }
+
+    /// The moment per unit width and per radian of a harmonic pitch theta_0 sin(Omega t), in
+    /// phase with theta, undamped: rho [g S + Omega^2 J + sum_n a_n Omega^2 beta_n], with
+    /// beta_n = (omega_n^2 x_n + kappa_n psi_n Omega^2) / (omega_n^2 - Omega^2).
+    pub fn moment_per_radian(&self, density: f64, omega: f64) -> f64 {
+        let w2 = omega * omega;
+        let sloshing: f64 = self
+            .modes
+            .iter()
+            .map(|m| {
+                let beta = (m.frequency_squared * m.tilt_forcing + m.kappa * m.pivot_forcing * w2)
+                    / (m.frequency_squared - w2);
+                m.moment_arm * w2 * beta
+            })
+            .sum();
+        density * (self.hydrostatic + w2 * self.inertia + sloshing)
+    }
+}
+
+/// The inertia about the pivot (L/2, p_z) of a layer of mass m and depth h in a tank of length
+/// L, frozen rigid: m (L^2 / 12 + h^2 / 12 + (h / 2 - p_z)^2).
+pub fn frozen_pitch_inertia(mass: f64, length: f64, depth: f64, pivot_height: f64) -> f64 {
+    mass * ((length * length + depth * depth) / 12.0 + (0.5 * depth - pivot_height).powi(2))
+}
+
 /// Eq. 85: the moment about the pivot (L/2, p_z) that a layer of depth h in a 2D rectangular
 /// tank of length L gives the tank, per unit width and per radian of a small harmonic pitch
-/// theta = theta_0 sin(Omega t) (positive lowering the +x end), in phase with theta: linear
-/// potential theory without damping (the modal equations of Faltinsen & Timokha 2009, ch. 5,
-/// with the Stokes-Joukowski potential of the rectangle; docs/formulation.md derives it). The
-/// odd modes n < 2 `modes` and the series of the potential to as many terms.
+/// theta = theta_0 sin(Omega t) (positive lowering the +x end), in phase with theta
+/// (`PitchedLayer::moment_per_radian` with `modes` odd modes).
 pub fn pitch_moment_per_radian(
     length: f64,
     depth: f64,
@@ -75,41 +184,50 @@ pub fn pitch_moment_per_radian(
     omega: f64,
     modes: usize,
 ) -> f64 {
-    let (l, h, a) = (length, depth, 0.5 * length);
-    // the pivot's height above the still surface
-    let z_p = pivot_height - h;
-    let odd = |count: usize| (0..count).map(|k| (2 * k + 1) as f64);
-    // the Stokes-Joukowski potential Psi = -x (z - z_p) + A_0 x + sum A_m sinh(mu_m x) cos(mu_m (z + h))
-    let a_0 = -h - 2.0 * z_p;
-    let mu = |m: f64| m * PI / h;
-    // A_m sinh(mu_m x) with A_m = -8 h / (m^2 pi^2 mu_m cosh(mu_m a)), written without overflow
-    let a_sinh = |m: f64, x: f64| {
-        let ratio = ((mu(m) * (x.abs() - a)).exp() - (-mu(m) * (x.abs() + a)).exp()) / (1.0 + (-2.0 * mu(m) * a).exp());
-        -8.0 * h / (m * m * PI * PI * mu(m)) * ratio * x.signum()
-    };
-    let a_cosh_over_sinh = |m: f64| 1.0 / (mu(m) * a).tanh();
-    // J = integral of Psi dPsi/dn over the walls: twice the right wall's plus the floor's
-    let right_wall = -a * ((h + z_p).powi(3) - z_p.powi(3)) / 3.0 - a_0 * a * h * (0.5 * h + z_p)
-        + odd(modes).map(|m| a_sinh(m, a) * (-2.0 / (mu(m) * mu(m)))).sum::<f64>();
-    let floor = -z_p * l.powi(3) / 12.0
-        + odd(modes)
-            .map(|m| 2.0 * a_sinh(m, a) * (a * a_cosh_over_sinh(m) / mu(m) - 1.0 / (mu(m) * mu(m))))
-            .sum::<f64>();
-    let inertia = 2.0 * right_wall + floor;
-    let sloshing: f64 = odd(modes)
-        .map(|n| {
-            let k = n * PI / l;
-            let kappa = k * (k * h).tanh();
-            let omega_n2 = g * kappa;
-            let x_n = -4.0 * l / (n * n * PI * PI);
-            let psi_n = -pivot_height * x_n
-                - 2.0 / l * odd(modes).map(|m| 16.0 * h / (m * m * PI * PI * (mu(m) * mu(m) + k * k))).sum::<f64>();
-            let beta_n = (omega_n2 * x_n + omega_n2 / g * psi_n * omega * omega) / (omega_n2 - omega * omega);
-            0.5 * l * omega * omega * beta_n * (x_n + kappa * psi_n) / kappa
-        })
-        .sum();
-    let hydrostatic = g * (l.powi(3) / 12.0 + l * h * (0.5 * h - pivot_height));
-    density * (hydrostatic + omega * omega * inertia + sloshing)
+    PitchedLayer::new(length, depth, pivot_height, g, modes).moment_per_radian(density, omega)
+}
+
+/// Eq. 86: the modes (omega_n [rad/s], zeta), lower first, of a rotational structure (inertia I,
+/// stiffness k of small motions and dashpot c about the pivot) carrying the pitched layer of
+/// `tank` over a breadth `density_width` / rho: the equivalent mechanical model of the pitch,
+/// I phi'' + c phi' + k phi = rho W (g S phi - J phi'' - sum a_n beta_n'') with the modal
+/// equations of `PitchedLayer`, q = (phi, beta_1, beta_3, ...). As in `tuned_damper_modes`, the
+/// first mode carries the damping ratio zeta_1 and its frequency is lowered by zeta_walls
+/// omega_1 (`sloshing_damping` = (zeta_1, zeta_walls)); the higher modes are undamped.
+pub fn pitched_damper_modes(
+    (inertia, stiffness, damping): (f64, f64, f64),
+    tank: &PitchedLayer,
+    density_width: f64,
+    (sloshing_damping, wall_damping): (f64, f64),
+) -> [(f64, f64); 2] {
+    let n = tank.modes.len() + 1;
+    let (mut mass, mut damping_matrix, mut stiffness_matrix) =
+        (DMatrix::zeros(n, n), DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+    mass[(0, 0)] = inertia + density_width * tank.inertia;
+    damping_matrix[(0, 0)] = damping;
+    stiffness_matrix[(0, 0)] = stiffness - density_width * tank.hydrostatic;
+    for (k, mode) in tank.modes.iter().enumerate() {
+        let row = k + 1;
+        let omega =
+            if k == 0 { mode.frequency_squared.sqrt() * (1.0 - wall_damping) } else { mode.frequency_squared.sqrt() };
+        mass[(0, row)] = density_width * mode.moment_arm;
+        mass[(row, 0)] = mode.kappa * mode.pivot_forcing;
+        mass[(row, row)] = 1.0;
+        stiffness_matrix[(row, 0)] = -omega * omega * mode.tilt_forcing;
+        stiffness_matrix[(row, row)] = omega * omega;
+        if k == 0 {
+            damping_matrix[(row, row)] = 2.0 * sloshing_damping * omega;
+        }
+    }
+    let inverse_mass = mass.try_inverse().expect("a positive inertia");
+    let mut state = DMatrix::zeros(2 * n, 2 * n);
+    state.view_mut((0, n), (n, n)).copy_from(&DMatrix::identity(n, n));
+    state.view_mut((n, 0), (n, n)).copy_from(&(-&inverse_mass * stiffness_matrix));
+    state.view_mut((n, n), (n, n)).copy_from(&(-&inverse_mass * damping_matrix));
+    let mut modes: Vec<(f64, f64)> =
+        state.complex_eigenvalues().iter().filter(|l| l.im > 0.0).map(|l| (l.norm(), -l.re / l.norm())).collect();
+    modes.sort_by(|a, b| a.0.total_cmp(&b.0));
+    [modes[0], modes[1]]
 }
 
 /// m_n / m_liq = 8 tanh(k_n h) / (k_n^3 L^2 h) for odd n (even modes give no net force).
@@ -245,6 +363,39 @@ mod tests {
                 pitch_moment_per_radian(l, h, p_z, g, rho, omega, 400),
             );
             assert!((coarse / fine - 1.0).abs() < 1e-6, "p_z = {p_z}: {coarse} against {fine}");
+        }
+    }
+
+    /// Eq. 86's modes solve eq. 85's frequency equation k - I Omega^2 - rho W H(Omega) = 0 (the
+    /// modal form against the closed one); and about a pivot R far below the tank a pitch is a
+    /// surge of R phi, so a structure of inertia M R^2 and stiffness K R^2 rings as the
+    /// translational 2-DOF model of Graham & Rodriguez (`tuned_damper_frequencies`) with M and K
+    /// (measured -1.2e-4 and -1.5e-4 at R = 1000 L: that model keeps only the first mode).
+    #[test]
+    fn the_pitch_model_solves_eq_85_and_far_from_the_pivot_is_the_surge_model() {
+        let (l, h, g, rho, width) = (7.2e-3, 3.6e-3, 9.81, 998.0, 5e-3);
+        let liquid_mass = rho * width * l * h;
+        let layer = PitchedLayer::new(l, h, 0.0, g, 40);
+        let inertia = 10.0 * frozen_pitch_inertia(liquid_mass, l, h, 0.0);
+        let stiffness = layer.tuned_stiffness(inertia, rho * width);
+        for (omega, zeta) in pitched_damper_modes((inertia, stiffness, 0.0), &layer, rho * width, (0.0, 0.0)) {
+            let residual = stiffness - inertia * omega * omega - width * layer.moment_per_radian(rho, omega);
+            assert!(zeta.abs() < 1e-9 && residual.abs() < 1e-9 * stiffness, "omega {omega}: residual {residual:e}");
+        }
+        let radius = 1e3 * l;
+        let (mass, omega_1) = (liquid_mass / 0.05, sloshing_frequency(1, l, h, g, 0.0));
+        let surge_stiffness = (mass + liquid_mass) * omega_1 * omega_1;
+        let far = PitchedLayer::new(l, h, -radius, g, 40);
+        let pitch = pitched_damper_modes(
+            (mass * radius * radius, surge_stiffness * radius * radius, 0.0),
+            &far,
+            rho * width,
+            (0.0, 0.0),
+        );
+        let sloshing_mass = liquid_mass * sloshing_mass_fraction(1, l, h);
+        let (lower, upper) = tuned_damper_frequencies(mass, surge_stiffness, liquid_mass, sloshing_mass, omega_1);
+        for (pitched, surged) in [(pitch[0].0, lower), (pitch[1].0, upper)] {
+            assert!((pitched / surged - 1.0).abs() < 1e-3, "pitch {pitched} rad/s, surge {surged} rad/s");
         }
     }
 
