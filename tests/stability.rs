@@ -5,7 +5,7 @@ use nalgebra::Vector3;
 use slosh::scene::{Scene, SurfaceTensionModel};
 use slosh::solver::frame::TankKinematics;
 use slosh::solver::{Solver, SolverError};
-use slosh::studies::stability::{at_rest, gravity_tank, stokes_layers, surge};
+use slosh::studies::stability::{at_rest, gravity_tank, pitch, stokes_layers, surge};
 
 /// The 7.2 mm gravity-only tank, coarse.
 fn tank() -> Scene {
@@ -96,6 +96,19 @@ fn frequency_extremes_and_resonance_end_bounded_or_refused() {
     bounded_or_refused("A = 0.01 L at 0.1 f1", &surge(tank(), 0.01, 0.1, 2.0));
     bounded_or_refused("A = 1e-3 L at 10 f1", &surge(tank(), 1e-3, 10.0, 10.0));
     bounded_or_refused("A = 1e-3 L at f1, 20 periods", &surge(tank(), 1e-3, 1.0, 20.0));
+}
+
+/// Issue 14, validation 6: pitch about the floor's centre (eq. 84) to 30 degrees and to 10
+/// omega_1, where the Euler, centrifugal and Coriolis terms and gravity turning in tank axes
+/// (eq. 82) are largest: a quasi-static tilt to 30 degrees, 30 degrees at resonance (the roof
+/// and the floor struck), and 1 degree at 10 f1 (an angular acceleration of 25 g / L).
+#[test]
+fn pitch_extremes_end_bounded_or_refused() {
+    bounded_or_refused("pitch 30 deg at 0.1 f1", &pitch(tank(), 30.0, 0.1, 2.0));
+    bounded_or_refused("pitch 10 deg at f1", &pitch(tank(), 10.0, 1.0, 5.0));
+    bounded_or_refused("pitch 30 deg at f1", &pitch(tank(), 30.0, 1.0, 5.0));
+    bounded_or_refused("pitch 0.3 deg at 10 f1", &pitch(tank(), 0.3, 10.0, 10.0));
+    bounded_or_refused("pitch 1 deg at 10 f1", &pitch(tank(), 1.0, 10.0, 20.0));
 }
 
 /// The walls' Stokes layers (eqs. 76-77) at the extremes where their added mass meets the

@@ -2,9 +2,9 @@
 //! particle in the tank, its energy never above the start plus the work the tank's motion did
 //! on it) or refused with the reason and the limit named, before any unsound state is output.
 
-use crate::scene::motion;
-use crate::scene::{Motion, Scene, SurfaceTensionModel, Switch, WallSlip};
-use crate::solver::frame::to_world;
+use crate::run::standalone::prescribed;
+use crate::scene::{Axis, Motion, Scene, SurfaceTensionModel, Switch, WallSlip};
+use crate::solver::frame::{TankKinematics, to_world};
 use crate::solver::{Solver, SolverError};
 use crate::studies::reference;
 use crate::studies::validation::sample;
@@ -46,14 +46,33 @@ pub fn first_mode(scene: &Scene) -> f64 {
 
 /// Surge of `amplitude` tank lengths at `ratio` times the first mode, for `periods` periods,
 /// sampled 40 times a period, ramped in over one.
-pub fn surge(mut scene: Scene, amplitude: f64, ratio: f64, periods: f64) -> Scene {
-    let frequency = ratio * first_mode(&scene);
-    scene.motion = Motion::Harmonic {
-        amplitude: amplitude * scene.tank.length,
+pub fn surge(scene: Scene, amplitude: f64, ratio: f64, periods: f64) -> Scene {
+    let amplitude = amplitude * scene.tank.length;
+    harmonic(scene, ratio, periods, |frequency| Motion::Harmonic {
+        amplitude,
         frequency,
         direction: [1.0, 0.0, 0.0],
         ramp_time: 1.0 / frequency,
-    };
+    })
+}
+
+/// Pitch of `degrees` about the centre of the floor (the pivot) at `ratio` times the first
+/// mode, for `periods` periods, sampled 40 times a period, ramped in over one.
+pub fn pitch(mut scene: Scene, degrees: f64, ratio: f64, periods: f64) -> Scene {
+    scene.tank.reference_point = [0.5 * scene.tank.length, 0.0, 0.0];
+    harmonic(scene, ratio, periods, |frequency| Motion::HarmonicRotation {
+        amplitude: degrees,
+        frequency,
+        axis: Axis::Y,
+        ramp_time: 1.0 / frequency,
+    })
+}
+
+/// The scene moved by `motion(frequency)` at `ratio` times the first mode for `periods`
+/// periods, sampled 40 times a period.
+fn harmonic(mut scene: Scene, ratio: f64, periods: f64, motion: impl FnOnce(f64) -> Motion) -> Scene {
+    let frequency = ratio * first_mode(&scene);
+    scene.motion = motion(frequency);
     scene.output.interval = 1.0 / (40.0 * frequency);
     scene.output.end_time = periods / frequency;
     scene
@@ -72,9 +91,10 @@ pub fn at_rest(scene: &Scene) -> Scene {
 pub struct Bounded {
     /// max_t (E(t) - E(0) - W(t)): energy the run made up (<= 0 when only dissipation acts),
     /// E = kinetic + potential + internal energy in the tank frame, W the work of the inertial
-    /// force -m a_tank on the liquid's motion relative to the tank [J, per unit width in 2D].
+    /// forces on the liquid's motion relative to the tank and of gravity turning in the tank's
+    /// axes (`power`) [J, per unit width in 2D].
     pub energy_excess: f64,
-    /// The work done in and out, the integral of |a_tank . P| dt [J].
+    /// The work done in and out, the integral of |power| dt [J].
     pub work_in_and_out: f64,
     pub mass_exact: bool,
     /// Every liquid particle within h of the walls' inner surface.
@@ -99,11 +119,11 @@ pub enum Outcome {
     Refused(SolverError),
 }
 
-/// The tank-frame energy, relative momentum and bookkeeping of one output time.
+/// The tank-frame energy, the power put into it and the bookkeeping of one output time.
 struct Sample {
     time: f64,
     energy: f64,
-    momentum: Vector3<f64>,
+    power: f64,
     mass: f64,
     inside: bool,
     max_velocity: f64,
@@ -111,15 +131,30 @@ struct Sample {
     steps: u64,
 }
 
-fn measure<const D: usize>(solver: &Solver<D>) -> Sample {
+/// The power the tank's motion puts into a particle of mass m at `arm` from the pivot moving at
+/// u relative to the tank: m [-a_point(r) . u - (dg/dt) . x], the inertial force of a point
+/// fixed in the tank (eq. 82; Coriolis does no work) and gravity g = R^T g_world turning in tank
+/// axes, dg/dt = -w x g, in the potential energy -m g . x.
+fn power(
+    kinematics: &TankKinematics,
+    gravity: &Vector3<f64>,
+    arm: &Vector3<f64>,
+    position: &Vector3<f64>,
+    u: &Vector3<f64>,
+) -> f64 {
+    let turning = -kinematics.angular_velocity.cross(gravity);
+    -kinematics.point_acceleration(arm).dot(u) - turning.dot(position)
+}
+
+fn measure<const D: usize>(solver: &Solver<D>, kinematics: &TankKinematics) -> Sample {
     let (state, config) = (solver.state(), solver.config());
     let p = &state.particles;
-    let gravity = config.gravity.full;
+    let gravity = kinematics.to_tank_axes(&config.gravity.full);
     let (eos, h) = (config.eos, config.h);
     let mut sample = Sample {
         time: state.time,
         energy: 0.0,
-        momentum: Vector3::zeros(),
+        power: 0.0,
         mass: 0.0,
         inside: true,
         max_velocity: 0.0,
@@ -129,7 +164,7 @@ fn measure<const D: usize>(solver: &Solver<D>) -> Sample {
     for i in p.fluid() {
         let (m, u, x) = (p.mass[i], &p.velocity[i], to_world(&p.position[i]));
         sample.energy += m * (0.5 * u.norm_squared() - gravity.dot(&x) + eos.internal_energy(p.density[i]));
-        sample.momentum += to_world(&(u * m));
+        sample.power += m * power(kinematics, &gravity, &(x - config.reference_point), &x, &to_world(u));
         sample.mass += m;
         sample.inside &= (0..D).all(|a| p.position[i][a] >= -h && p.position[i][a] <= config.tank_extent[a] + h);
         sample.max_velocity = sample.max_velocity.max(u.norm());
@@ -141,20 +176,20 @@ fn measure<const D: usize>(solver: &Solver<D>) -> Sample {
 /// Runs the scene to its end time, sampled at its output interval (which must resolve the
 /// motion: the work is integrated by the trapezoidal rule over the samples).
 pub fn assess<const D: usize>(scene: &Scene) -> Outcome {
-    match sample::<D, _>(scene, measure) {
-        Ok(samples) => Outcome::Bounded(bookkeep(scene, &samples)),
+    let kinematics = prescribed(scene);
+    match sample::<D, _>(scene, |solver| measure(solver, &kinematics(solver.state().time))) {
+        Ok(samples) => Outcome::Bounded(bookkeep(&samples)),
         Err(error) => Outcome::Refused(error),
     }
 }
 
-fn bookkeep(scene: &Scene, samples: &[Sample]) -> Bounded {
+fn bookkeep(samples: &[Sample]) -> Bounded {
     let first = &samples[0];
-    let power = |s: &Sample| -motion::tank_acceleration(&scene.motion, s.time).dot(&s.momentum);
     let (mut work, mut work_in_and_out, mut excess) = (0.0, 0.0, f64::MIN);
     for pair in samples.windows(2) {
         let dt = pair[1].time - pair[0].time;
-        work += 0.5 * dt * (power(&pair[0]) + power(&pair[1]));
-        work_in_and_out += 0.5 * dt * (power(&pair[0]).abs() + power(&pair[1]).abs());
+        work += 0.5 * dt * (pair[0].power + pair[1].power);
+        work_in_and_out += 0.5 * dt * (pair[0].power.abs() + pair[1].power.abs());
         excess = excess.max(pair[1].energy - first.energy - work);
     }
     Bounded {
