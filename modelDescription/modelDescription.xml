@@ -230,7 +230,7 @@
     <!-- 69 --><ScalarVariable name="work.surface_tension" valueReference="219" description="work of the surface-tension force since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 70 --><ScalarVariable name="work.tank_motion" valueReference="220" description="work of the tank's motion on the liquid (the inertial force -m a_tank) since the start" causality="output" variability="continuous" initial="calculated">
+    <!-- 70 --><ScalarVariable name="work.tank_motion" valueReference="220" description="work of the tank's motion on the liquid since the start: its inertial forces (eq. 82) and gravity turning in tank axes" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <!-- 71 --><ScalarVariable name="work.density_diffusion" valueReference="221" description="internal energy the delta-SPH density diffusion put into the liquid since the start" causality="output" variability="continuous" initial="calculated">

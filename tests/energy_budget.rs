@@ -5,7 +5,7 @@
 
 use slosh::run::diagnostics::Diagnostics;
 use slosh::run::standalone::{RunOptions, run};
-use slosh::scene::{Motion, Scene, Switch, WallSlip};
+use slosh::scene::{Axis, Motion, Scene, Switch, WallSlip};
 
 /// The default millimetre tank in free decay from a first-mode tilt, every term on: CSF with
 /// its contact angle, no-slip walls with the laminar viscosity, artificial viscosity and
@@ -51,6 +51,30 @@ fn the_budget_closes_and_its_residual_falls_at_second_order() {
     // Measured 5e-4 of the mode's energy over the period at cfl 0.25: a quarter of 2e-3.
     assert!(r_coarse < 2e-3 * scale, "residual {r_coarse:e} J against a sloshing energy of {scale:e} J");
     // Second order: a quarter (measured 0.24); first order would halve it.
+    assert!(r_fine < 0.35 * r_coarse, "halving dt: residual {r_coarse:e} -> {r_fine:e} J");
+}
+
+/// Issue 14: in a tank pitched about the centre of its floor (eq. 84, 2 degrees at the first
+/// mode, ramped in over a period) the budget closes too, its `tank_motion` work holding the
+/// Euler and centrifugal forces' and gravity turning in tank axes (eq. 82): the residual is a
+/// small part of the work done in and out, and falls at second order in dt.
+#[test]
+fn the_budget_of_a_pitched_tank_closes() {
+    let pitched = |cfl: f64| {
+        let mut s = capillary_tank(cfl);
+        let frequency = slosh::scene::dimensionless::sloshing_frequency(1, s.tank.length, s.fill.height, 9.81, 0.0)
+            / (2.0 * std::f64::consts::PI);
+        s.tank.reference_point = [0.5 * s.tank.length, 0.0, 0.0];
+        s.motion = Motion::HarmonicRotation { amplitude: 2.0, frequency, axis: Axis::Y, ramp_time: 1.0 / frequency };
+        s
+    };
+    let (rows_coarse, rows_fine) = (rows(&pitched(0.25)), rows(&pitched(0.125)));
+    let (r_coarse, r_fine) = (largest_residual(&rows_coarse), largest_residual(&rows_fine));
+    let work = rows_coarse.iter().map(|d| d.work.tank_motion.abs()).fold(0.0, f64::max);
+    println!(
+        "largest |work of the tank's motion| {work:e} J, residual {r_coarse:e} J (cfl 0.25), {r_fine:e} J (cfl 0.125)"
+    );
+    assert!(r_coarse < 2e-3 * work, "residual {r_coarse:e} J against the tank's work {work:e} J");
     assert!(r_fine < 0.35 * r_coarse, "halving dt: residual {r_coarse:e} -> {r_fine:e} J");
 }
 

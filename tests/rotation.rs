@@ -1,12 +1,13 @@
-//! Issue 14: the tank's rotation. A layer in a pitched tank at rest (validation 1), a rotation
-//! about a far pivot against the translation it approximates (validation 4), and the 2D slice's
-//! refusal of rotation out of its plane.
+//! Issue 14: the tank's rotation. A layer in a pitched tank at rest (validation 1), the forced
+//! vortex of a 3D tank turning steadily (validation 2), the pitch moment against linear theory
+//! (validation 3), a rotation about a far pivot against the translation it approximates
+//! (validation 4), and the 2D slice's refusal of rotation out of its plane.
 
 use nalgebra::Vector3;
 use slosh::run::simulation::{Simulation, SolverError, TankKinematics};
 use slosh::scene::{Scene, Switch};
-use slosh::studies::scenes::{example_scene, pitched_harmonically, pitched_tank};
-use slosh::studies::validation::{pitch_response, steady_tilt};
+use slosh::studies::scenes::{example_scene, pitched_harmonically, pitched_tank, spinning_tank};
+use slosh::studies::validation::{forced_vortex, pitch_response, steady_tilt};
 
 /// Validation 1 at 5 and 20 degrees, in the pitched tank at L/20: the surface is level in the world (slope tan theta in tank
 /// axes), the moment about the pivot is the tilted layer's hydrostatic moment (eq. 83) and the
@@ -35,6 +36,26 @@ fn a_layer_in_a_pitched_tank_is_level_in_the_world() {
         assert!(moment_error.abs() < 0.02);
         assert!(sloshing_error.abs() < 0.02);
     }
+}
+
+/// Validation 2: the 3D metre tank, square, turning at 6 rad/s about its vertical centre line
+/// at L/12 with nu = 1e-2 m^2/s (`scenes::spinning_tank`): after 1 s its surface is the forced
+/// vortex z_0 + omega^2 r^2 / (2 g) (eq. 87) within 5 % of the rise at the wall (18.3 mm), z_0
+/// fitted. Measured 0.26 %, the curvature -1.24 %; z_0 sits 1.63 mm above the volume's (eq. 87),
+/// 1.00 mm at L/16 and 0.55 mm at L/24 (docs/validation.md section 9).
+#[test]
+fn a_spinning_tank_has_the_forced_vortex_surface() {
+    let v = forced_vortex(&spinning_tank(12.0, 6.0)).unwrap();
+    eprintln!(
+        "worst deviation {:.3e} m against the rise {:.3e} m at the wall ({:.2} %), curvature {:+.2} %, z_0 {:.3e} m (eq. 87 {:.3e} m)",
+        v.worst_deviation,
+        v.wall_rise,
+        100.0 * v.worst_deviation / v.wall_rise,
+        100.0 * (v.curvature - 1.0),
+        v.centre,
+        v.expected_centre
+    );
+    assert!(v.worst_deviation < 0.05 * v.wall_rise, "the surface is {:.3e} m off the forced vortex", v.worst_deviation);
 }
 
 /// Validation 3: the metre tank pitched by 1 degree about the liquid's mid-depth on the centre

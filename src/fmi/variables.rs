@@ -717,7 +717,7 @@ pub static VARIABLES: &[Variable] = &[
         "work.tank_motion",
         220,
         Some("J"),
-        "work of the tank's motion on the liquid (the inertial force -m a_tank) since the start",
+        "work of the tank's motion on the liquid since the start: its inertial forces (eq. 82) and gravity turning in tank axes",
         real_output!(work.tank_motion),
     ),
     output(

@@ -39,7 +39,8 @@ pub struct Terms {
     pub laminar_viscosity: f64,
     /// The surface-tension force: CSF (eqs. 36, 40) or the pairwise force (eq. 39).
     pub surface_tension: f64,
-    /// The inertial force of the tank's motion, -a_tank . u: the work the tank does on the liquid.
+    /// The tank's motion: the work of its inertial forces (eq. 82; -a_tank . u for a
+    /// translation) and, when it turns, of gravity turning in its axes.
     pub tank_motion: f64,
     /// The internal energy the delta-SPH diffusion puts in, sum m P / rho^2 (drho/dt)_diffusion.
     pub density_diffusion: f64,

@@ -174,6 +174,21 @@ impl<const D: usize> TankFrame<D> {
         }
     }
 
+    /// The power per unit mass the tank's motion puts into a particle (the budget's
+    /// `tank_motion`): the inertial acceleration's, u . a_inertial (Coriolis does none), and
+    /// when the tank turns that of gravity turning in its axes, -(dg/dt) . x with
+    /// dg/dt = -w x g, by which the potential energy -m g . x changes at a fixed x (eq. 82).
+    #[inline]
+    pub fn tank_motion_power(&self, position: &SVector<f64, D>, velocity: &SVector<f64, D>) -> f64 {
+        let inertial = velocity.dot(&self.inertial_acceleration(position, velocity));
+        match &self.rotation {
+            Some(rotation) => {
+                inertial + rotation.angular_velocity.cross(&to_world(&self.gravity)).dot(&to_world(position))
+            }
+            None => inertial,
+        }
+    }
+
     /// g plus the inertial acceleration at a particle, and while it settles the hold.
     #[inline]
     pub fn body_acceleration(&self, position: &SVector<f64, D>, velocity: &SVector<f64, D>) -> SVector<f64, D> {

@@ -584,7 +584,7 @@ fn fluid_rates<const D: usize>(
         rates.acceleration += acc;
     });
     rates.acceleration += frame.body_acceleration(&x_i, &u_i);
-    rates.power.tank_motion = u_i.dot(&frame.inertial_acceleration(&x_i, &u_i));
+    rates.power.tank_motion = frame.tank_motion_power(&x_i, &u_i);
     if config.csf.is_some() {
         let a_csf = scratch.csf.acceleration[i];
         rates.acceleration += a_csf;

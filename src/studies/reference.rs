@@ -165,6 +165,19 @@ impl PitchedLayer {
     }
 }
 
+/// Eq. 87: the free surface of a liquid turning rigidly at omega about a vertical axis (the
+/// forced vortex), z(r) = z_0 + omega^2 r^2 / (2 g); in a rectangular tank L x W about its centre
+/// line, with the surface touching neither floor nor roof, the volume keeps the mean height, so
+/// z_0 = h - omega^2 (L^2 + W^2) / (24 g). Returns the rise omega^2 r^2 / (2 g) at r.
+pub fn forced_vortex_rise(omega: f64, g: f64, r: f64) -> f64 {
+    omega * omega * r * r / (2.0 * g)
+}
+
+/// z_0 - h of eq. 87 in a rectangular tank L x W turning about its centre line.
+pub fn forced_vortex_centre(omega: f64, g: f64, length: f64, width: f64) -> f64 {
+    -omega * omega * (length * length + width * width) / (24.0 * g)
+}
+
 /// The inertia about the pivot (L/2, p_z) of a layer of mass m and depth h in a tank of length
 /// L, frozen rigid: m (L^2 / 12 + h^2 / 12 + (h / 2 - p_z)^2).
 pub fn frozen_pitch_inertia(mass: f64, length: f64, depth: f64, pivot_height: f64) -> f64 {

@@ -2,7 +2,7 @@
 //! read from the source tree at run time (studies run from the repository).
 
 use crate::scene::dimensionless::sloshing_frequency;
-use crate::scene::{Axis, Motion, Scene, Switch, WallSlip};
+use crate::scene::{Axis, Interpolation, Motion, Scene, Switch, WallSlip};
 use std::path::PathBuf;
 
 /// examples/scenes/NAME.toml.
@@ -64,6 +64,32 @@ pub fn pitched_harmonically(along: f64, ratio: f64, periods: f64) -> Scene {
     s.tank.reference_point = [0.5 * l, 0.0, 0.5 * h];
     s.motion = Motion::HarmonicRotation { amplitude: 1.0, frequency, axis: Axis::Y, ramp_time: 2.0 / frequency };
     (s.output.end_time, s.output.interval) = (periods / frequency, 0.025 / frequency);
+    s
+}
+
+/// Issue 14's steady rotation (validation 2): the metre tank (L = 0.2 m, h = 0.1 m) made 3D and
+/// square (W = L), turning at `spin` rad/s about the vertical line through its centre from
+/// t = 0 (a table motion held; the liquid starts at rest in the tank, already turning with it),
+/// at L / `along`, with nu = 1e-2 m^2/s (10^4 times water's: the first mode's bulk damping ratio
+/// 2 nu k^2 / omega_1 = 0.41, so the surface's adjustment from level dies within a period), run
+/// for 1 s. Probes on the two centre lines and a diagonal reach to a kernel support from the
+/// walls, beyond which the colour function that finds the surface is cut by the wall.
+pub fn spinning_tank(along: f64, spin: f64) -> Scene {
+    let mut s = example_scene("free_decay");
+    let l = s.tank.length;
+    (s.dimension, s.tank.width, s.numerics.dx, s.fluid.viscosity) = (3, l, l / along, 1e-2);
+    s.tank.reference_point = [0.5 * l, 0.5 * l, 0.0];
+    let mut row = vec![0.0; 13];
+    row[9] = spin;
+    s.motion = Motion::Table { rows: vec![row], interpolation: Interpolation::Hold };
+    let reach = 0.5 * l - 2.0 * s.numerics.h_over_dx * s.numerics.dx;
+    let centre = 0.5 * l;
+    let along_lines = (-4..=4).map(|k| reach * k as f64 / 4.0).flat_map(|d| {
+        let off_centre = (d != 0.0).then_some([[centre, centre + d], [centre + d, centre + d]]);
+        std::iter::once([centre + d, centre]).chain(off_centre.into_iter().flatten())
+    });
+    s.output.probes = Some(along_lines.collect());
+    (s.output.end_time, s.output.interval) = (1.0, 0.1);
     s
 }
 

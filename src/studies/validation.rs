@@ -133,6 +133,46 @@ pub fn steady_tilt(scene: &Scene, theta: f64, settled_from: f64) -> Result<Stead
     })
 }
 
+/// The free surface of a 3D tank turning steadily about its vertical centre line (issue 14,
+/// validation 2), against the forced vortex of eq. 87, at the last output.
+#[derive(Clone, Debug)]
+pub struct ForcedVortex {
+    /// The largest |z - z_0 - omega^2 r^2 / (2 g)| over the probes, z_0 fitted (their mean of
+    /// z - omega^2 r^2 / (2 g)) [m].
+    pub worst_deviation: f64,
+    /// omega^2 R^2 / (2 g) at the wall, R = L / 2: the rise the deviation is judged against [m].
+    pub wall_rise: f64,
+    /// The least-squares slope of z against r^2 over omega^2 / (2 g).
+    pub curvature: f64,
+    /// The fitted z_0, less the probes' mean reading at rest at t = 0 (their bias), and eq.
+    /// 87's, both from the still level [m].
+    pub centre: f64,
+    pub expected_centre: f64,
+}
+
+/// Runs a 3D scene turning at a constant rate about z through the pivot (its motion's rate at
+/// the end) and fits its probes' elevations at the last output.
+pub fn forced_vortex(scene: &Scene) -> Result<ForcedVortex, SolverError> {
+    let observer = Observer::new(scene);
+    let outputs = sample::<3, _>(scene, |solver| observer.observe(solver))?;
+    let (start, end) = (&outputs[0], outputs.last().expect("one output at least"));
+    let bias = start.probes.iter().sum::<f64>() / start.probes.len() as f64;
+    let omega = prescribed(scene)(end.time).angular_velocity.z;
+    let (g, [p_x, p_y, _]) = (vertical_gravity(scene), scene.tank.reference_point);
+    let radii: Vec<f64> = observer.probes.iter().map(|p| (p[0] - p_x).hypot(p[1] - p_y)).collect();
+    let offsets: Vec<f64> =
+        radii.iter().zip(&end.probes).map(|(&r, z)| z - reference::forced_vortex_rise(omega, g, r)).collect();
+    let centre = offsets.iter().sum::<f64>() / offsets.len() as f64;
+    let squares: Vec<f64> = radii.iter().map(|r| r * r).collect();
+    Ok(ForcedVortex {
+        worst_deviation: offsets.iter().map(|z| (z - centre).abs()).fold(0.0, f64::max),
+        wall_rise: reference::forced_vortex_rise(omega, g, 0.5 * scene.tank.length),
+        curvature: analysis::line_fit(&squares, &end.probes).1 / reference::forced_vortex_rise(omega, g, 1.0),
+        centre: centre - bias,
+        expected_centre: reference::forced_vortex_centre(omega, g, scene.tank.length, scene.tank.width),
+    })
+}
+
 /// The moment of a 2D layer in a tank pitched harmonically about the centre of its floor line
 /// (issue 14, validation 3).
 #[derive(Clone, Debug)]
