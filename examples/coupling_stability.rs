@@ -23,7 +23,7 @@ use figure::{Curve, Panel};
 use plotters::style::RGBColor;
 use slosh::cosim::coupling::{self, CoupledTank, CouplingError, Implicit, Input, Run, Scheme};
 use slosh::cosim::fmu_tank::{self, FmuTank};
-use slosh::cosim::oscillator::{Forcing, Motion, Oscillator, Structure};
+use slosh::cosim::oscillator::{Forcing, MountMotion, Oscillator, Structure};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -112,7 +112,7 @@ impl CoupledTank for Guarded {
     fn output_names(&self) -> Vec<String> {
         self.tank.output_names()
     }
-    fn set_motion(&mut self, motion: &Motion, rate: &Motion) -> Result<(), CouplingError> {
+    fn set_motion(&mut self, motion: &MountMotion, rate: &MountMotion) -> Result<(), CouplingError> {
         let acceleration = motion.acceleration;
         if acceleration.abs() > self.limit {
             return Err(CouplingError::Tank(format!(

@@ -125,6 +125,7 @@ struct Options {
     #[arg(long)]
     stiffness: Option<f64>,
     /// --dof rotation: m g l [N m] of a structure hung as a pendulum, the moment m g l sin(phi)
+    /// (negative for its mass above the pivot)
     #[arg(long, default_value_t = 0.0)]
     pendulum: f64,
     /// zeta, C1 = 2 zeta sqrt(K M) (default: the seed's)
@@ -539,9 +540,8 @@ impl TankModel {
                 if (self.pivot.0 - 0.5 * self.length).abs() > 1e-9 * self.length {
                     return Err("the pitch model (eq. 85) takes a pivot at x = L/2".into());
                 }
-                let stiffness = structure.stiffness + structure.pendulum;
                 let modes = reference::pitched_damper_modes(
-                    (structure.mass, stiffness, structure.linear_damping),
+                    (structure.mass, structure.small_stiffness(), structure.linear_damping),
                     &self.pitched_layer(),
                     self.density_width,
                     damping,

@@ -8,7 +8,7 @@
 //! - implicit: the interface force over the step is iterated to a fixed point, the tank rolled
 //!   back to t before each retry, with Aitken's dynamic relaxation.
 
-use crate::cosim::oscillator::{Motion, Oscillator, StepError, StructureState};
+use crate::cosim::oscillator::{MountMotion, Oscillator, StepError, StructureState};
 
 #[derive(Clone, Debug, thiserror::Error)]
 pub enum CouplingError {
@@ -31,7 +31,7 @@ pub trait CoupledTank {
     /// The structure's motion at the communication point t and its rate over the coming step:
     /// the tank is to move with each component c(s) = c + rate (s - t) until t + h (a tank
     /// driven by the acceleration alone reads only that).
-    fn set_motion(&mut self, motion: &Motion, rate: &Motion) -> Result<(), CouplingError>;
+    fn set_motion(&mut self, motion: &MountMotion, rate: &MountMotion) -> Result<(), CouplingError>;
     /// Advances the tank from t to t + h.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), CouplingError>;
     /// Generalized force of the liquid on the structure's coordinate: the force along x [N], or
@@ -51,7 +51,7 @@ impl CoupledTank for NoTank {
     fn output_names(&self) -> Vec<String> {
         Vec::new()
     }
-    fn set_motion(&mut self, _: &Motion, _: &Motion) -> Result<(), CouplingError> {
+    fn set_motion(&mut self, _: &MountMotion, _: &MountMotion) -> Result<(), CouplingError> {
         Ok(())
     }
     fn do_step(&mut self, _: f64, _: f64) -> Result<(), CouplingError> {
@@ -237,7 +237,7 @@ fn explicit_step(
     t: f64,
     h: f64,
 ) -> Result<(StructureState, f64, usize), CouplingError> {
-    tank.set_motion(&oscillator.absolute_motion(state, t), &Motion::default())?;
+    tank.set_motion(&oscillator.absolute_motion(state, t), &MountMotion::default())?;
     tank.do_step(t, h)?;
     let force = tank.force()?;
     Ok((structure_step(oscillator, state, t, h, force)?, force, 1))
@@ -272,7 +272,7 @@ fn implicit_step(
         }
         let end = oscillator.absolute_motion(&trial, t + h);
         match settings.input {
-            Input::Hold => tank.set_motion(&end, &Motion::default())?,
+            Input::Hold => tank.set_motion(&end, &MountMotion::default())?,
             Input::Ramp => tank.set_motion(&start, &start.ramp_to(&end, h))?,
         }
         tank.do_step(t, h)?;
@@ -315,7 +315,7 @@ mod tests {
         fn output_names(&self) -> Vec<String> {
             vec!["acceleration".into()]
         }
-        fn set_motion(&mut self, motion: &Motion, rate: &Motion) -> Result<(), CouplingError> {
+        fn set_motion(&mut self, motion: &MountMotion, rate: &MountMotion) -> Result<(), CouplingError> {
             (self.acceleration, self.rate) = (motion.acceleration, rate.acceleration);
             Ok(())
         }

@@ -5,7 +5,7 @@
 
 use crate::cosim::coupling::{CoupledTank, CouplingError};
 use crate::cosim::fmi2_slave::Slave;
-use crate::cosim::oscillator::Motion;
+use crate::cosim::oscillator::MountMotion;
 use crate::fmi::variables::Values;
 use crate::scene::Scene;
 use fmi::fmi2::import::Fmi2Import;
@@ -57,7 +57,7 @@ impl Dof {
     }
 
     /// The components of a motion (or of its rate) that go to `inputs`, in their order.
-    fn values(self, motion: &Motion) -> Vec<f64> {
+    fn values(self, motion: &MountMotion) -> Vec<f64> {
         match self {
             Dof::Translation => vec![motion.acceleration],
             Dof::Rotation => vec![motion.displacement, motion.velocity, motion.acceleration],
@@ -194,7 +194,7 @@ impl CoupledTank for FmuTank {
         RECORDED_OUTPUTS.iter().map(|s| s.to_string()).collect()
     }
 
-    fn set_motion(&mut self, motion: &Motion, rate: &Motion) -> Result<(), CouplingError> {
+    fn set_motion(&mut self, motion: &MountMotion, rate: &MountMotion) -> Result<(), CouplingError> {
         let inputs = || self.dof.inputs().join(", ");
         self.instance
             .set_real(&self.inputs, &self.dof.values(motion))

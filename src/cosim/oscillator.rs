@@ -33,7 +33,7 @@ pub struct Structure {
     /// C2 [N s^2/m^2], quadratic damping C2 |x'| x'
     pub quadratic_damping: f64,
     /// m g l [N m] of a rotational structure hanging as a pendulum: the restoring moment
-    /// m g l sin(phi) beside K phi. 0 for a translation.
+    /// m g l sin(phi) beside K phi (negative for its mass above the pivot). 0 for a translation.
     pub pendulum: f64,
 }
 
@@ -57,7 +57,7 @@ impl Structure {
     }
 
     /// The stiffness of small motions: K + m g l.
-    fn small_stiffness(&self) -> f64 {
+    pub fn small_stiffness(&self) -> f64 {
         self.stiffness + self.pendulum
     }
 
@@ -125,31 +125,31 @@ impl Forcing {
 
     /// The base's displacement, velocity and acceleration: Y sin(Omega t) and its derivatives for
     /// base motion, 0 otherwise.
-    pub fn base_motion(&self, t: f64) -> Motion {
+    pub fn base_motion(&self, t: f64) -> MountMotion {
         match self {
-            Forcing::HarmonicBase { amplitude, angular_frequency: w } => Motion {
+            Forcing::HarmonicBase { amplitude, angular_frequency: w } => MountMotion {
                 displacement: amplitude * (w * t).sin(),
                 velocity: amplitude * w * (w * t).cos(),
                 acceleration: -amplitude * w * w * (w * t).sin(),
             },
-            _ => Motion::default(),
+            _ => MountMotion::default(),
         }
     }
 }
 
-/// The motion of the structure's coordinate the tank rides on (absolute: the base's included),
-/// or its rate of change over a communication step.
+/// The motion of the structure's coordinate where the tank is mounted (absolute: the base's
+/// included), or its rate of change over a communication step.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Motion {
+pub struct MountMotion {
     pub displacement: f64,
     pub velocity: f64,
     pub acceleration: f64,
 }
 
-impl Motion {
+impl MountMotion {
     /// The rate of each component from `self` at t to `end` at t + h.
-    pub fn ramp_to(&self, end: &Motion, h: f64) -> Motion {
-        Motion {
+    pub fn ramp_to(&self, end: &MountMotion, h: f64) -> MountMotion {
+        MountMotion {
             displacement: (end.displacement - self.displacement) / h,
             velocity: (end.velocity - self.velocity) / h,
             acceleration: (end.acceleration - self.acceleration) / h,
@@ -240,9 +240,9 @@ impl Oscillator {
     }
 
     /// Absolute motion of the mass, the one the tank rides: the state plus the base's motion.
-    pub fn absolute_motion(&self, state: &StructureState, t: f64) -> Motion {
+    pub fn absolute_motion(&self, state: &StructureState, t: f64) -> MountMotion {
         let base = self.forcing.base_motion(t);
-        Motion {
+        MountMotion {
             displacement: state.x + base.displacement,
             velocity: state.v + base.velocity,
             acceleration: state.a + base.acceleration,

@@ -2,13 +2,11 @@
 //! particle in the tank, its energy never above the start plus the work the tank's motion did
 //! on it) or refused with the reason and the limit named, before any unsound state is output.
 
-use crate::run::standalone::prescribed;
 use crate::scene::{Axis, Motion, Scene, SurfaceTensionModel, Switch, WallSlip};
-use crate::solver::frame::{TankKinematics, to_world};
+use crate::solver::budget::liquid_energy;
 use crate::solver::{Solver, SolverError};
 use crate::studies::reference;
 use crate::studies::validation::sample;
-use nalgebra::Vector3;
 
 /// The stability cases' tank, whatever `Scene::default()` is: 7.2 mm long and high, filled to
 /// 3.6 mm (its gravity-only first mode 9.97 Hz), 2D, no-slip walls resolved by the laminar term
@@ -131,29 +129,17 @@ struct Sample {
     steps: u64,
 }
 
-/// The power the tank's motion puts into a particle of mass m at `arm` from the pivot moving at
-/// u relative to the tank: m [-a_point(r) . u - (dg/dt) . x], the inertial force of a point
-/// fixed in the tank (eq. 82; Coriolis does no work) and gravity g = R^T g_world turning in tank
-/// axes, dg/dt = -w x g, in the potential energy -m g . x.
-fn power(
-    kinematics: &TankKinematics,
-    gravity: &Vector3<f64>,
-    arm: &Vector3<f64>,
-    position: &Vector3<f64>,
-    u: &Vector3<f64>,
-) -> f64 {
-    let turning = -kinematics.angular_velocity.cross(gravity);
-    -kinematics.point_acceleration(arm).dot(u) - turning.dot(position)
-}
-
-fn measure<const D: usize>(solver: &Solver<D>, kinematics: &TankKinematics) -> Sample {
+/// The energy of the liquid (the budget's, eq. 75) and the power the tank's motion puts into
+/// it, the work of its inertial forces and of gravity turning in tank axes
+/// (`TankFrame::tank_motion_power`, eq. 82), with the bookkeeping of one output time.
+fn measure<const D: usize>(solver: &Solver<D>) -> Sample {
     let (state, config) = (solver.state(), solver.config());
     let p = &state.particles;
-    let gravity = kinematics.to_tank_axes(&config.gravity.full);
+    let frame = config.frame(&state.kinematics, state.time);
     let (eos, h) = (config.eos, config.h);
     let mut sample = Sample {
         time: state.time,
-        energy: 0.0,
+        energy: liquid_energy(config, state),
         power: 0.0,
         mass: 0.0,
         inside: true,
@@ -162,9 +148,8 @@ fn measure<const D: usize>(solver: &Solver<D>, kinematics: &TankKinematics) -> S
         steps: state.steps,
     };
     for i in p.fluid() {
-        let (m, u, x) = (p.mass[i], &p.velocity[i], to_world(&p.position[i]));
-        sample.energy += m * (0.5 * u.norm_squared() - gravity.dot(&x) + eos.internal_energy(p.density[i]));
-        sample.power += m * power(kinematics, &gravity, &(x - config.reference_point), &x, &to_world(u));
+        let (m, u) = (p.mass[i], &p.velocity[i]);
+        sample.power += m * frame.tank_motion_power(&p.position[i], u);
         sample.mass += m;
         sample.inside &= (0..D).all(|a| p.position[i][a] >= -h && p.position[i][a] <= config.tank_extent[a] + h);
         sample.max_velocity = sample.max_velocity.max(u.norm());
@@ -176,8 +161,7 @@ fn measure<const D: usize>(solver: &Solver<D>, kinematics: &TankKinematics) -> S
 /// Runs the scene to its end time, sampled at its output interval (which must resolve the
 /// motion: the work is integrated by the trapezoidal rule over the samples).
 pub fn assess<const D: usize>(scene: &Scene) -> Outcome {
-    let kinematics = prescribed(scene);
-    match sample::<D, _>(scene, |solver| measure(solver, &kinematics(solver.state().time))) {
+    match sample::<D, _>(scene, measure) {
         Ok(samples) => Outcome::Bounded(bookkeep(&samples)),
         Err(error) => Outcome::Refused(error),
     }
