@@ -49,6 +49,13 @@ enum Command {
         /// Also time the 2D case without each term in turn (the cost of each term).
         #[arg(long)]
         terms: bool,
+        /// Save the measurements to FILE (TOML), for a later --baseline.
+        #[arg(long, value_name = "FILE")]
+        save: Option<PathBuf>,
+        /// Compare with the measurements saved in FILE: each row's speed-up, the baseline's
+        /// time per step over this run's (measure both on one machine, in one session).
+        #[arg(long, value_name = "FILE")]
+        baseline: Option<PathBuf>,
     },
     /// Package SloshingTank.fmu (FMI 2.0 Co-Simulation) from the libslosh.so built beside this
     /// executable (`cargo build --release` builds both).
@@ -62,10 +69,14 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run { scene, out, threads, end_time } => run_command(&scene, out, threads, end_time),
-        Command::Bench { threads, steps, repeats, only_2d, h_over_dx, terms } => {
-            bench_command(&threads, steps, repeats, &slosh::run::bench::Selection { only_2d, h_over_dx, terms });
-            Ok(())
-        }
+        Command::Bench { threads, steps, repeats, only_2d, h_over_dx, terms, save, baseline } => bench_command(
+            &threads,
+            steps,
+            repeats,
+            &slosh::run::bench::Selection { only_2d, h_over_dx, terms },
+            save.as_deref(),
+            baseline.as_deref(),
+        ),
         Command::Fmu { out } => fmu_command(&out),
     };
     match result {
@@ -133,14 +144,33 @@ fn fmu_command(out: &std::path::Path) -> Result<(), String> {
     Ok(())
 }
 
-fn bench_command(threads: &[usize], steps: u64, repeats: usize, selection: &slosh::run::bench::Selection) {
-    println!("| case | threads | fluid | walls | ms/step | M particle-steps/s | M interactions/s | bytes/particle |");
-    println!("| --- | --- | --- | --- | --- | --- | --- | --- |");
-    for case in slosh::run::bench::cases(selection) {
+fn bench_command(
+    threads: &[usize],
+    steps: u64,
+    repeats: usize,
+    selection: &slosh::run::bench::Selection,
+    save: Option<&Path>,
+    baseline: Option<&Path>,
+) -> Result<(), String> {
+    use slosh::run::bench;
+    let baseline = baseline.map(bench::load).transpose()?;
+    let compared = if baseline.is_some() { " speed-up vs baseline |" } else { "" };
+    let rule = if baseline.is_some() { " --- |" } else { "" };
+    println!(
+        "| case | threads | fluid | walls | ms/step | M particle-steps/s | M interactions/s | bytes/particle |{compared}"
+    );
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- |{rule}");
+    let mut measurements = Vec::new();
+    for case in bench::cases(selection) {
         for &t in threads {
-            let m = slosh::run::bench::measure(&case, t, steps, repeats);
+            let m = bench::measure(&case, t, steps, repeats);
+            let ratio = match (&baseline, baseline.as_ref().and_then(|b| bench::speedup(&m, b))) {
+                (None, _) => String::new(),
+                (Some(_), Some(ratio)) => format!(" {ratio:.3} |"),
+                (Some(_), None) => " not in the baseline |".into(),
+            };
             println!(
-                "| {} | {} | {} | {} | {:.2} | {:.3} | {:.1} | {:.0} |",
+                "| {} | {} | {} | {} | {:.2} | {:.3} | {:.1} | {:.0} |{ratio}",
                 m.case,
                 m.threads,
                 m.fluid,
@@ -150,6 +180,11 @@ fn bench_command(threads: &[usize], steps: u64, repeats: usize, selection: &slos
                 1e-6 * m.interactions_per_second(),
                 m.bytes_per_particle
             );
+            measurements.push(m);
         }
+    }
+    match save {
+        Some(path) => bench::save(path, &measurements),
+        None => Ok(()),
     }
 }

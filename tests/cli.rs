@@ -92,3 +92,27 @@ fn an_invalid_scene_is_refused_naming_the_field() {
     let stderr = String::from_utf8_lossy(&status.stderr);
     assert!(stderr.contains("fill.height = 0.02: must lie in [0, 0.01]"), "{stderr}");
 }
+
+/// Issue 15, item 6: `slosh bench --save FILE` keeps a run, `--baseline FILE` prints each row's
+/// speed-up against it, and a baseline that cannot be read fails before any case runs.
+#[test]
+fn bench_saves_a_run_and_compares_a_later_one_with_it() {
+    let out = out_dir("bench");
+    std::fs::create_dir_all(&out).unwrap();
+    let saved = out.join("baseline.toml");
+    let quick = ["bench", "--only-2d", "--threads", "1", "--steps", "1", "--repeats", "1"];
+    let first = slosh().args(quick).args(["--save", saved.to_str().unwrap()]).output().unwrap();
+    assert!(first.status.success(), "{}", String::from_utf8_lossy(&first.stderr));
+    let second = slosh().args(quick).args(["--baseline", saved.to_str().unwrap()]).output().unwrap();
+    assert!(second.status.success(), "{}", String::from_utf8_lossy(&second.stderr));
+    let table = String::from_utf8_lossy(&second.stdout);
+    let header = table.lines().next().unwrap();
+    assert!(header.ends_with("| speed-up vs baseline |"), "{header}");
+    let row = table.lines().nth(2).unwrap();
+    let ratio: f64 = row.trim_end_matches(" |").rsplit("| ").next().unwrap().parse().unwrap();
+    assert!(ratio > 0.0 && ratio.is_finite(), "{row}");
+    let missing = slosh().args(quick).args(["--baseline", out.join("none.toml").to_str().unwrap()]).output().unwrap();
+    assert!(!missing.status.success() && missing.stdout.is_empty());
+    assert!(String::from_utf8_lossy(&missing.stderr).contains("none.toml"));
+    std::fs::remove_dir_all(&out).ok();
+}

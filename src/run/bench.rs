@@ -1,9 +1,12 @@
 //! Throughput benchmark: particle-steps and neighbour interactions per second on a 2D dam break
-//! and a 3D sloshing tank, median of repeated runs.
+//! and a 3D sloshing tank, median of repeated runs; saved to a file and compared with a later
+//! run, so that a change's effect is one command.
 
 use crate::run::simulation::Simulation;
 use crate::run::standalone::prescribed;
 use crate::scene::{ArtificialViscosity, DensityDiffusion, Motion, Scene, Switch};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
 use std::time::Instant;
 
 /// A benchmark case: a scene and its name.
@@ -94,7 +97,7 @@ fn without_each_term(full: &Scene) -> Vec<Case> {
 }
 
 /// One row of the benchmark table.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Measurement {
     pub case: String,
     pub threads: usize,
@@ -118,6 +121,33 @@ impl Measurement {
     pub fn interactions_per_second(&self) -> f64 {
         self.interactions_per_step as f64 / self.seconds_per_step
     }
+}
+
+/// A saved benchmark run (`slosh bench --save`), TOML.
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
+struct Saved {
+    measurement: Vec<Measurement>,
+}
+
+/// Writes the measurements to `path` (TOML, one `[[measurement]]` table each).
+pub fn save(path: &Path, measurements: &[Measurement]) -> Result<(), String> {
+    let text = toml::to_string(&Saved { measurement: measurements.to_vec() }).map_err(|e| e.to_string())?;
+    std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Reads the measurements `save` wrote.
+pub fn load(path: &Path) -> Result<Vec<Measurement>, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    toml::from_str::<Saved>(&text).map(|s| s.measurement).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// The baseline's time per step over this measurement's, for the same case and thread count
+/// (above 1: faster than the baseline); None when the baseline has no such row.
+pub fn speedup(measurement: &Measurement, baseline: &[Measurement]) -> Option<f64> {
+    baseline
+        .iter()
+        .find(|b| b.case == measurement.case && b.threads == measurement.threads)
+        .map(|b| b.seconds_per_step / measurement.seconds_per_step)
 }
 
 fn run_steps(scene: &Scene, steps: u64, repeats: usize) -> (usize, usize, Vec<f64>, usize, f64) {
@@ -154,5 +184,35 @@ pub fn measure(case: &Case, threads: usize, steps: u64, repeats: usize) -> Measu
         seconds_per_step: times[times.len() / 2],
         interactions_per_step: interactions,
         bytes_per_particle: bytes,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(case: &str, threads: usize, seconds_per_step: f64) -> Measurement {
+        Measurement {
+            case: case.into(),
+            threads,
+            fluid: 100,
+            walls: 50,
+            steps: 20,
+            seconds_per_step,
+            interactions_per_step: 4000,
+            bytes_per_particle: 400.0,
+        }
+    }
+
+    #[test]
+    fn a_saved_run_reads_back_and_compares_row_by_row() {
+        let baseline = vec![row("dam break", 1, 2e-3), row("dam break", 2, 1e-3)];
+        let path = std::env::temp_dir().join(format!("slosh-bench-{}.toml", std::process::id()));
+        save(&path, &baseline).unwrap();
+        assert_eq!(load(&path).unwrap(), baseline);
+        std::fs::remove_file(&path).ok();
+        assert_eq!(speedup(&row("dam break", 2, 5e-4), &baseline), Some(2.0));
+        assert_eq!(speedup(&row("dam break", 4, 5e-4), &baseline), None);
+        assert_eq!(speedup(&row("3D tank", 1, 5e-4), &baseline), None);
     }
 }
