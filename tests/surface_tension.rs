@@ -54,6 +54,10 @@ fn sessile(model: SurfaceTensionModel, theta: f64) -> f64 {
     if model == SurfaceTensionModel::Pairwise {
         // its cohesion needs a faster sound speed than the CSF's c0 (Scene::resolve)
         scene.fluid.sound_speed = None;
+        // Settled by 4 ms at that c0 (6 times the CSF's steps): 93.9-94.1 deg from 4 to 16 ms,
+        // then a creep of 0.5 deg to 94.5 at 40 ms (docs/validation.md, (c)). 16 ms, averaged
+        // over its last quarter, cost 40 % of the scene's 40 ms.
+        scene.output.end_time = 0.016;
     }
     let angle = validation::sessile_contact_angle::<2>(&scene).unwrap();
     eprintln!("2D sessile droplet, {model:?}: contact angle {angle:.1} deg for {theta} deg");
