@@ -70,10 +70,12 @@ def unzipped(fmu_path, tmp_path_factory):
 
 def surge_table(accelerations):
     """Input rows at every communication point: fmpy interpolates them at each step start,
-    which gives exactly the row there, held over the step."""
-    rows = [(k * STEP, a, 0.0, 0.0) for k, a in enumerate(accelerations)]
-    names = ["time", "tank.acceleration.x", "tank.acceleration.y", "tank.acceleration.z"]
-    return np.array(rows, dtype=[(n, np.float64) for n in names])
+    which gives exactly the row there, held over the step. Every input of the model
+    description has its column (fmpy warns of an input the table leaves out); all but
+    tank.acceleration.x are 0."""
+    inputs = [v.name for v in read_model_description(str(FMU)).modelVariables if v.causality == "input"]
+    rows = [(k * STEP, *(a if n == "tank.acceleration.x" else 0.0 for n in inputs)) for k, a in enumerate(accelerations)]
+    return np.array(rows, dtype=[(n, np.float64) for n in ["time", *inputs]])
 
 
 def simulate(fmu_path, table, start_values=COARSE, **kwargs):
@@ -161,7 +163,7 @@ ACCELERATIONS = [0.0, 1.5, 3.0, 3.0, -2.0, -2.0, 0.5, 0.0, 0.0]
 
 def slosh_run(table, interpolation, folder):
     """The CLI's time series of the coarse tank driven by `table` as a scene motion table."""
-    rows = ",\n".join(f"  [{float(t)!r}, {float(a)!r}, 0.0, 0.0]" for t, a, _, _ in table)
+    rows = ",\n".join(f"  [{float(t)!r}, {float(a)!r}, 0.0, 0.0]" for t, a in zip(table["time"], table["tank.acceleration.x"]))
     scene = folder / "scene.toml"
     end = float(table["time"][-1])
     scene.write_text(f'[numerics]\ndx = 4e-4\n\n[motion]\nkind = "table"\ninterpolation = "{interpolation}"\nrows = [\n{rows},\n]\n\n[output]\nend_time = {end!r}\ninterval = {STEP!r}\n')
