@@ -1,5 +1,5 @@
-//! Throughput benchmark: particle-steps and neighbour interactions per second on a 2D dam break
-//! and a 3D sloshing tank, median of repeated runs; saved to a file and compared with a later
+//! Throughput benchmark: particle-steps and neighbour interactions per second on a 2D dam break,
+//! the FMU's default tank and a 3D sloshing tank, median of repeated runs; saved to a file and compared with a later
 //! run, so that a change's effect is one command.
 
 use crate::run::simulation::Simulation;
@@ -64,7 +64,11 @@ pub struct Selection {
 }
 
 pub fn cases(selection: &Selection) -> Vec<Case> {
-    let mut cases = vec![Case { name: "2D dam break".into(), scene: dam_break_2d() }];
+    let mut cases = vec![
+        Case { name: "2D dam break".into(), scene: dam_break_2d() },
+        // The FMU's regime (issue 15, target 3): its default scene, 800 liquid particles.
+        Case { name: "2D default tank (the FMU's)".into(), scene: Scene::default() },
+    ];
     if selection.terms {
         cases.extend(without_each_term(&dam_break_2d()));
     }
