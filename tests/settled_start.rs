@@ -3,7 +3,7 @@
 //! level of what follows over the first 50 ms; a free decay starts from its mode, held.
 
 use slosh::run::simulation::{Simulation, TankKinematics};
-use slosh::scene::{Motion, Scene, Switch};
+use slosh::scene::{Motion, Scene, SurfaceTensionModel, Switch};
 use slosh::studies::scenes::example_scene;
 
 const BAR: f64 = 1e-4;
@@ -42,6 +42,53 @@ fn the_default_tank_starts_in_equilibrium() {
     assert!(settled[0] <= BAR);
     assert!(rms_settled <= BAR);
     // The bar tells the two starts apart: the lattice as built rings far above it.
+    assert!(rms(&as_built[1..]) > 10.0 * BAR);
+}
+
+/// Issue 14: started at a pitch of 5 degrees (the FMU's `tank.angle.y` at initialisation),
+/// the default tank without surface tension settles level in the world, built as the tilted
+/// layer of formulation eq. 83 and held under gravity in tank axes: at rest under the tilt its
+/// sloshing force meets the same bar, and its surface slope between the two probes is
+/// tan(theta) within 2 % (issue 14's validation 1 bar). The lattice as built, level in the tank,
+/// is released tilted against gravity and sloshes far above the bar. With the CSF on, the plane
+/// is not the equilibrium (the 90 degree contact angle bends it over the capillary length,
+/// 2.7 mm in this 11 mm tank): docs/coupling.md, settled start.
+#[test]
+fn a_tank_pitched_at_the_start_settles_level_in_the_world() {
+    let theta = 5f64.to_radians();
+    let pitched = TankKinematics { angle: nalgebra::Vector3::new(0.0, theta, 0.0), ..TankKinematics::default() };
+    let start = |scene: &Scene| {
+        let mut sim = Simulation::new(scene, pitched).unwrap();
+        let g = scene.gravity().norm();
+        // the default probes, 5 % of the length in from each end wall
+        let slope = |sim: &Simulation| {
+            let d = sim.diagnostics();
+            (d.probes[1] - d.probes[0]) / (0.9 * scene.tank.length)
+        };
+        let slope_at_start = slope(&sim);
+        let forces: Vec<f64> = (0..=50)
+            .map(|k| {
+                sim.advance_to(k as f64 * 1e-3, &|_| pitched).unwrap();
+                let d = sim.diagnostics();
+                d.instant.sloshing_force.norm() / (d.fluid_mass * g)
+            })
+            .collect();
+        (slope_at_start, forces)
+    };
+    let mut scene = Scene::default();
+    scene.surface_tension.model = SurfaceTensionModel::None;
+    let (slope, settled) = start(&scene);
+    scene.numerics.settle = Switch::Off;
+    let (_, as_built) = start(&scene);
+    eprintln!(
+        "pitched 5 deg: surface slope {slope:.5} against tan theta {:.5}; |F_slosh| / m g settled {:.2e} at t = 0, rms {:.2e} over 50 ms; as built, rms {:.2e}",
+        theta.tan(),
+        settled[0],
+        rms(&settled[1..]),
+        rms(&as_built[1..])
+    );
+    assert!((slope / theta.tan() - 1.0).abs() < 0.02);
+    assert!(settled[0] <= BAR && rms(&settled[1..]) <= BAR);
     assert!(rms(&as_built[1..]) > 10.0 * BAR);
 }
 

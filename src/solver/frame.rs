@@ -194,24 +194,26 @@ impl<const D: usize> TankFrame<D> {
     pub fn body_acceleration(&self, position: &SVector<f64, D>, velocity: &SVector<f64, D>) -> SVector<f64, D> {
         let body = self.gravity + self.inertial_acceleration(position, velocity);
         match &self.hold {
-            Some(hold) => body + holding_acceleration(hold, &body, position, velocity),
+            Some(hold) => body + holding_acceleration(hold, &body, &self.gravity, position, velocity),
             None => body,
         }
     }
 }
 
 /// Eq. 80: the drag, and what makes the built surface an equilibrium: the horizontal body
-/// force cancelled and (|b_z| + sigma k^2 / rho0) grad eta added, so that
+/// force but gravity's cancelled (the surface is built level under gravity in tank axes,
+/// `geometry::level_slopes`) and (|b_z| + sigma k^2 / rho0) grad eta added, so that
 /// p = rho0 |b_z| (H + eta - z) + sigma k^2 eta, hydrostatic under the surface's capillary
 /// pressure, balances it.
 fn holding_acceleration<const D: usize>(
     hold: &Hold,
     body: &SVector<f64, D>,
+    gravity: &SVector<f64, D>,
     position: &SVector<f64, D>,
     velocity: &SVector<f64, D>,
 ) -> SVector<f64, D> {
     let z = vertical_axis::<D>();
-    let mut held = -body;
+    let mut held = gravity - body;
     held[z] = 0.0;
     let stiffness = body[z].abs() + hold.capillary_stiffness;
     held[0] -= stiffness * hold.amplitude * hold.wavenumber * (hold.wavenumber * position[0]).sin();
@@ -225,14 +227,17 @@ mod tests {
     #[test]
     fn the_hold_levels_the_built_surface_and_drags() {
         let hold = Hold { drag_rate: 2.0, amplitude: 0.01, wavenumber: 3.0, capillary_stiffness: 0.5 };
+        // gravity with a horizontal part (the built surface is tilted to balance it) in a tank
+        // accelerating along x (its inertial force is cancelled)
         let gravity = Vector3::new(0.5, 0.0, -9.81);
-        let frame = TankFrame::<2>::new(&gravity, &TankKinematics::default(), &Vector3::zeros()).held(Some(hold));
+        let kinematics = TankKinematics::translation(Vector3::new(1.0, 0.0, 0.0));
+        let frame = TankFrame::<2>::new(&gravity, &kinematics, &Vector3::zeros()).held(Some(hold));
         let (x, u) = (SVector::<f64, 2>::new(0.4, 0.1), SVector::<f64, 2>::new(0.1, -0.2));
         let b = frame.body_acceleration(&x, &u);
-        // the force balance of p = rho g (H + eta(x) - z) + sigma k^2 eta(x):
-        // b = ((g + sigma k^2 / rho) eta'(x), -g), less the drag
+        // the force balance of p = rho g (H + s x + eta(x) - z) + sigma k^2 eta(x), s = 0.5 / 9.81:
+        // b = (0.5 + (g + sigma k^2 / rho) eta'(x), -g), less the drag
         let eta_slope = -0.01 * 3.0 * (3.0 * 0.4_f64).sin();
-        assert!((b[0] - ((9.81 + 0.5) * eta_slope - 2.0 * 0.1)).abs() < 1e-15);
+        assert!((b[0] - (0.5 + (9.81 + 0.5) * eta_slope - 2.0 * 0.1)).abs() < 1e-15);
         assert!((b[1] - (-9.81 + 2.0 * 0.2)).abs() < 1e-15);
     }
 

@@ -81,12 +81,26 @@ fn for_each_point<const D: usize>(axes: &[Vec<Coordinate>], mut visit: impl FnMu
     }
 }
 
-/// First-mode free-surface elevation eta(x) = A cos(pi x / L) of a free-decay scene.
-pub fn initial_elevation(scene: &Scene, x: f64) -> f64 {
-    match scene.motion {
-        Motion::FreeDecay { amplitude } => amplitude * (PI * x / scene.tank.length).cos(),
+/// The slopes (dz/dx, dz/dy) of a free surface level under `gravity` given in tank axes,
+/// -g_x / g_z and -g_y / g_z (a pitch theta gives tan theta along x); none without a downward
+/// component.
+pub fn level_slopes(gravity: &Vector3<f64>) -> [f64; 2] {
+    if gravity.z < 0.0 { [-gravity.x / gravity.z, -gravity.y / gravity.z] } else { [0.0; 2] }
+}
+
+/// The free surface the liquid is built with, above the fill height at the lattice point `p`
+/// (solver axes): eta = A cos(pi x / L) of a free-decay scene, and the plane through the tank's
+/// centre line with `slopes` (`level_slopes`; the y slope in 3D only).
+fn initial_elevation<const D: usize>(scene: &Scene, slopes: [f64; 2], p: &SVector<f64, D>) -> f64 {
+    let mode = match scene.motion {
+        Motion::FreeDecay { amplitude } => amplitude * (PI * p[0] / scene.tank.length).cos(),
         _ => 0.0,
+    };
+    if slopes == [0.0; 2] {
+        return mode;
     }
+    let across = if D == 3 { slopes[1] * (p[1] - 0.5 * scene.tank.width) } else { 0.0 };
+    mode + slopes[0] * (p[0] - 0.5 * scene.tank.length) + across
 }
 
 /// Whether lattice point p (solver axes) lies strictly inside the droplet.
@@ -124,8 +138,9 @@ pub fn still_level(scene: &Scene, eos: &Tait) -> f64 {
 }
 
 /// Builds the particles of a scene: fluid at rest with hydrostatic density, compressed by its
-/// weight (eq. 47), walls around it.
-pub fn build<const D: usize>(scene: &Scene, eos: &Tait) -> Particles<D> {
+/// weight (eq. 47), walls around it; its surface tilted by `slopes` (`level_slopes`, zero for a
+/// surface level in the tank).
+pub fn build<const D: usize>(scene: &Scene, eos: &Tait, slopes: [f64; 2]) -> Particles<D> {
     let step = spacing::<D>(scene);
     let layers = scene.resolve().wall_layers(step.min());
     let z = vertical_axis::<D>();
@@ -146,7 +161,7 @@ pub fn build<const D: usize>(scene: &Scene, eos: &Tait) -> Particles<D> {
             walls.push(p);
         } else if p[z] < fill && p[0] < column {
             // Stretch each column to the tilted surface; mass follows the stretched volume.
-            let stretch = 1.0 + initial_elevation(scene, p[0]) / fill;
+            let stretch = 1.0 + initial_elevation(scene, slopes, &p) / fill;
             let (surface, below) = (fill * stretch, p[z] * stretch);
             let mut q = p;
             q[z] = compressed_height(eos, -g_vertical, surface, below);
@@ -191,7 +206,7 @@ mod tests {
     fn liquid_volume_and_wall_layers_match_the_scene() {
         let scene = Scene::default();
         let eos = Tait::new(998.0, 10.0);
-        let p: Particles<2> = build(&scene, &eos);
+        let p: Particles<2> = build(&scene, &eos, [0.0; 2]);
         let volume: f64 = p.fluid().map(|i| p.mass[i] / scene.fluid.density).sum();
         assert!((volume / (scene.tank.length * scene.fill.height) - 1.0).abs() < 1e-12);
         let min_x = p.walls().map(|i| p.position[i][0]).fold(f64::MAX, f64::min);
@@ -199,6 +214,28 @@ mod tests {
         let depth = -min_x + 0.5 * dx;
         let support = crate::sph::kernel::support_radius(scene.resolve().smoothing_length);
         assert!(depth >= support - 1e-12 && depth < support + dx);
+    }
+
+    /// Built under a tilt, the layer keeps its mass, and its centre of mass is the tilted
+    /// trapezoid's of formulation eq. 83, x_c = L/2 + s L^2 / (12 H) for the slope s = tan theta
+    /// that a pitch gives (`level_slopes`), to the lattice's resolution (a column per dx).
+    #[test]
+    fn a_tilted_build_is_the_trapezoid_level_in_the_world() {
+        let scene = Scene::default();
+        let eos = Tait::new(998.0, 10.0);
+        let theta = 5f64.to_radians();
+        let slopes = level_slopes(&Vector3::new(9.81 * theta.sin(), 0.0, -9.81 * theta.cos()));
+        assert!((slopes[0] - theta.tan()).abs() < 1e-15 && slopes[1] == 0.0);
+        let mass_and_centre = |p: &Particles<2>| {
+            let m: f64 = p.fluid().map(|i| p.mass[i]).sum();
+            (m, p.fluid().map(|i| p.mass[i] * p.position[i][0]).sum::<f64>() / m)
+        };
+        let (level, tilted) = (build::<2>(&scene, &eos, [0.0; 2]), build::<2>(&scene, &eos, slopes));
+        let ((m0, x0), (m1, x1)) = (mass_and_centre(&level), mass_and_centre(&tilted));
+        let (l, h) = (scene.tank.length, scene.fill.height);
+        let expected = slopes[0] * l * l / (12.0 * h);
+        assert!((m1 / m0 - 1.0).abs() < 1e-12, "mass {m1} against {m0}");
+        assert!(((x1 - x0) / expected - 1.0).abs() < 0.01, "centre shift {} against {expected}", x1 - x0);
     }
 
     /// Tait's liquid compressed by its weight: a column of mass height H stands at
