@@ -1,6 +1,6 @@
 //! Throughput benchmark: particle-steps and neighbour interactions per second on a 2D dam break,
-//! the FMU's default tank and a 3D sloshing tank, median of repeated runs; saved to a file and compared with a later
-//! run, so that a change's effect is one command.
+//! the FMU's default tank and a 3D sloshing tank, median of repeated runs; saved to a file and
+//! compared with a later run, so that a change's effect is one command.
 
 use crate::run::simulation::Simulation;
 use crate::run::standalone::prescribed;

@@ -58,16 +58,6 @@ pub struct Solver<const D: usize> {
     settling_steps: u64,
 }
 
-/// The slopes of the surface a settled start builds (eq. 80): level under the gravity of the
-/// tank's attitude at t = 0, so that the liquid settles level in the world; level in the tank
-/// when that plane would reach the floor or the roof.
-fn settled_slopes<const D: usize>(scene: &Scene, config: &Config<D>, kinematics: &TankKinematics) -> [f64; 2] {
-    let slopes = geometry::level_slopes(&kinematics.to_tank_axes(&config.gravity.full));
-    let across = if D == 3 { slopes[1].abs() * 0.5 * scene.tank.width } else { 0.0 };
-    let rise = slopes[0].abs() * 0.5 * scene.tank.length + across;
-    if rise < scene.fill.height && scene.fill.height + rise < scene.tank.height { slopes } else { [0.0; 2] }
-}
-
 impl<const D: usize> Solver<D> {
     /// Builds the particles of a validated scene, settles them when the scene says (eq. 80),
     /// and evaluates the accelerations at t = 0.
@@ -86,7 +76,8 @@ impl<const D: usize> Solver<D> {
             return Err(SolverError::Dimension { scene: scene.dimension, solver: D });
         }
         let config = Config::<D>::new(scene);
-        let slopes = if config.settle.is_some() { settled_slopes::<D>(scene, &config, &kinematics) } else { [0.0; 2] };
+        let slopes =
+            if config.settle.is_some() { settling::built_slopes::<D>(scene, &config, &kinematics) } else { [0.0; 2] };
         let particles = geometry::build::<D>(scene, &config.eos, slopes);
         let pool = WorkerPool::new(scene.numerics.threads).map_err(|e| SolverError::Threads(e.to_string()))?;
         let nf = particles.n_fluid;

@@ -7,7 +7,9 @@
 use super::{Solver, SolverError};
 use crate::scene::resolve::Resolved;
 use crate::scene::{Motion, Scene};
+use crate::solver::config::Config;
 use crate::solver::frame::{Hold, TankKinematics};
+use crate::solver::geometry::level_slopes;
 use nalgebra::SVector;
 use std::f64::consts::PI;
 
@@ -31,6 +33,16 @@ impl<const D: usize> Solver<D> {
         self.start(kinematics);
         Ok(())
     }
+}
+
+/// The slopes of the surface a settled start builds the layer with: level under the gravity of
+/// the tank's attitude at t = 0, so that the liquid settles level in the world; level in the
+/// tank when that plane would reach the floor or the roof.
+pub(super) fn built_slopes<const D: usize>(scene: &Scene, config: &Config<D>, kinematics: &TankKinematics) -> [f64; 2] {
+    let slopes = level_slopes(&kinematics.to_tank_axes(&config.gravity.full));
+    let across = if D == 3 { slopes[1].abs() * 0.5 * scene.tank.width } else { 0.0 };
+    let rise = slopes[0].abs() * 0.5 * scene.tank.length + across;
+    if rise < scene.fill.height && scene.fill.height + rise < scene.tank.height { slopes } else { [0.0; 2] }
 }
 
 /// The settled start the scene asks for, if any: its duration and drag, and the free-decay

@@ -1,7 +1,7 @@
 //! Analytic solutions and experimental data the validation compares against
 //! (shared/reference/analytic.md, shared/reference/dam_break.md).
 
-use nalgebra::{DMatrix, Matrix2, Matrix4};
+use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
 /// omega_n of the n-th linear sloshing mode (eq. 68): the scene's estimate, which `auto` decides by.
@@ -232,11 +232,18 @@ pub fn pitched_damper_modes(
             damping_matrix[(row, row)] = 2.0 * sloshing_damping * omega;
         }
     }
-    let inverse_mass = mass.try_inverse().expect("a positive inertia");
+    lowest_modes(mass, damping_matrix, stiffness_matrix)
+}
+
+/// The two lowest modes (omega_n, zeta) of M q'' + C q' + K q = 0, from the eigenvalues
+/// lambda = omega_n (-zeta +- i sqrt(1 - zeta^2)) of its first-order system.
+fn lowest_modes(mass: DMatrix<f64>, damping: DMatrix<f64>, stiffness: DMatrix<f64>) -> [(f64, f64); 2] {
+    let n = mass.nrows();
+    let inverse_mass = mass.try_inverse().expect("a positive definite mass");
     let mut state = DMatrix::zeros(2 * n, 2 * n);
     state.view_mut((0, n), (n, n)).copy_from(&DMatrix::identity(n, n));
-    state.view_mut((n, 0), (n, n)).copy_from(&(-&inverse_mass * stiffness_matrix));
-    state.view_mut((n, n), (n, n)).copy_from(&(-&inverse_mass * damping_matrix));
+    state.view_mut((n, 0), (n, n)).copy_from(&(-&inverse_mass * stiffness));
+    state.view_mut((n, n), (n, n)).copy_from(&(-&inverse_mass * damping));
     let mut modes: Vec<(f64, f64)> =
         state.complex_eigenvalues().iter().filter(|l| l.im > 0.0).map(|l| (l.norm(), -l.re / l.norm())).collect();
     modes.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -288,17 +295,12 @@ pub fn tuned_damper_modes(
     (sloshing_damping, wall_damping): (f64, f64),
 ) -> [(f64, f64); 2] {
     let (m1, w1) = (sloshing_mass, sloshing_frequency * (1.0 - wall_damping));
-    let inverse_mass = Matrix2::new(mass + liquid_mass, m1, m1, m1).try_inverse().expect("positive masses");
-    let stiffness = Matrix2::new(stiffness, 0.0, 0.0, m1 * w1 * w1);
-    let damping = Matrix2::new(structure_damping, 0.0, 0.0, 2.0 * sloshing_damping * m1 * w1);
-    let mut state = Matrix4::zeros();
-    state.fixed_view_mut::<2, 2>(0, 2).copy_from(&Matrix2::identity());
-    state.fixed_view_mut::<2, 2>(2, 0).copy_from(&(-inverse_mass * stiffness));
-    state.fixed_view_mut::<2, 2>(2, 2).copy_from(&(-inverse_mass * damping));
-    let mut modes: Vec<(f64, f64)> =
-        state.complex_eigenvalues().iter().filter(|l| l.im > 0.0).map(|l| (l.norm(), -l.re / l.norm())).collect();
-    modes.sort_by(|a, b| a.0.total_cmp(&b.0));
-    [modes[0], modes[1]]
+    let matrix = |values: [f64; 4]| DMatrix::from_row_slice(2, 2, &values);
+    lowest_modes(
+        matrix([mass + liquid_mass, m1, m1, m1]),
+        matrix([structure_damping, 0.0, 0.0, 2.0 * sloshing_damping * m1 * w1]),
+        matrix([stiffness, 0.0, 0.0, m1 * w1 * w1]),
+    )
 }
 
 /// Amplitude of the horizontal force under surge x = X sin(Omega t) from linear potential
