@@ -5,6 +5,7 @@
 //!
 //!     cargo run --release --example energy_budget [-- --along 40]
 //!     cargo run --release --example energy_budget -- --along 25 --artificial-viscosity reconstructed --laminar-operator monaghan-cleary
+//!     cargo run --release --example energy_budget -- --along 25 --artificial-viscosity reconstructed --laminar-operator monaghan-cleary --surface-tension none
 //!
 //! The damping ratio of a term is zeta = -W / (2 omega_1 int E_s dt), since a mode that decays as
 //! exp(-zeta omega t) loses 2 zeta omega E_s per unit time, with the mode's energy
@@ -16,7 +17,7 @@
 use clap::Parser;
 use slosh::cosim::analysis;
 use slosh::run::diagnostics::Observer;
-use slosh::scene::{ArtificialViscosity, LaminarOperator, Motion, Scene, Switch, WallSlip};
+use slosh::scene::{ArtificialViscosity, LaminarOperator, Motion, Scene, SurfaceTensionModel, Switch, WallSlip};
 use slosh::studies::scenes::example_scene;
 use slosh::studies::stability;
 use slosh::studies::validation::sample;
@@ -35,6 +36,19 @@ struct Options {
     /// The laminar term's operator in every case: eq. 50 or eq. 79.
     #[arg(long, value_enum, default_value_t = Operator::Morris)]
     laminar_operator: Operator,
+    /// The millimetre tank's surface tension: its CSF, or none (gravity alone, omega_1 = 50.0
+    /// rad/s and 2 nu k^2 / omega = 0.309 %).
+    #[arg(long, value_enum, default_value_t = Capillarity::Csf)]
+    surface_tension: Capillarity,
+    /// The CSF's free-surface threshold on the smallest eigenvalue of B_i.
+    #[arg(long)]
+    surface_threshold: Option<f64>,
+}
+
+#[derive(Clone, Copy, PartialEq, clap::ValueEnum)]
+enum Capillarity {
+    Csf,
+    None,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -62,7 +76,7 @@ fn with_forms(s: &mut Scene, options: &Options) {
 }
 
 struct Case {
-    name: &'static str,
+    name: String,
     scene: Scene,
 }
 
@@ -79,7 +93,15 @@ fn cases(options: &Options) -> Vec<Case> {
     };
     let mut metre = example_scene("free_decay");
     metre.physics.wall_slip = WallSlip::FreeSlip;
-    let millimetre = example_scene("capillary_sloshing");
+    let mut millimetre = example_scene("capillary_sloshing");
+    let mut capillarity = "CSF 90 deg";
+    if options.surface_tension == Capillarity::None {
+        millimetre.surface_tension.model = SurfaceTensionModel::None;
+        capillarity = "gravity alone";
+    }
+    if let Some(threshold) = options.surface_threshold {
+        millimetre.surface_tension.surface_threshold = threshold;
+    }
     let mut no_artificial = millimetre.clone();
     no_artificial.numerics.alpha = 0.0;
     let mut no_slip = millimetre.clone();
@@ -91,12 +113,12 @@ fn cases(options: &Options) -> Vec<Case> {
     let mut side_walls = modelled.clone();
     side_walls.physics.side_walls = Switch::On;
     vec![
-        Case { name: "metre tank, free-slip", scene: free_decay(metre) },
-        Case { name: "millimetre tank (CSF 90 deg), free-slip", scene: free_decay(millimetre) },
-        Case { name: "same, alpha = 0", scene: free_decay(no_artificial) },
-        Case { name: "same, no-slip, laminar on, walls resolved", scene: free_decay(no_slip) },
-        Case { name: "same, walls modelled (eq. 77)", scene: free_decay(modelled) },
-        Case { name: "same, and the 2D side walls (eq. 76, B = 5 mm)", scene: free_decay(side_walls) },
+        Case { name: "metre tank, free-slip".into(), scene: free_decay(metre) },
+        Case { name: format!("millimetre tank ({capillarity}), free-slip"), scene: free_decay(millimetre) },
+        Case { name: "same, alpha = 0".into(), scene: free_decay(no_artificial) },
+        Case { name: "same, no-slip, laminar on, walls resolved".into(), scene: free_decay(no_slip) },
+        Case { name: "same, walls modelled (eq. 77)".into(), scene: free_decay(modelled) },
+        Case { name: "same, and the 2D side walls (eq. 76, B = 5 mm)".into(), scene: free_decay(side_walls) },
     ]
 }
 

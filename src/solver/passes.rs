@@ -6,8 +6,8 @@
 //! | `drift` | predicted velocities u_p, the continuity rate at mid-step, densities and positions at the end of the step | eqs. 18, 61-62 |
 //! | `evaluate`: pressures | p of each liquid particle | eq. 15 |
 //! | `extrapolate_walls` | wall pressure, density and no-slip velocity | eqs. 48-49 (Adami et al. 2012) |
-//! | `renormalise` | L_i and the renormalised density gradients; with eq. 78 the velocity gradients' divergence-free part | eqs. 20-21, 78 |
-//! | `surface_tension_pass` | the CSF normals, their smoothing, the CSF acceleration | eqs. 25-36, 40 |
+//! | `renormalise` | L_i and the renormalised density gradients; with eq. 78 the velocity gradients' divergence-free part; with the CSF its normals, in the same gather | eqs. 20-21, 25, 78 |
+//! | `surface_tension_pass` | the CSF normals (where `renormalise` does not run), their smoothing near the surface, the CSF acceleration | eqs. 25-36, 40 |
 //! | `fluid_rates` | pressure, artificial and laminar viscosity, pairwise force, body force, density diffusion, the 2D side walls' friction and the wall model, the loads on the tank | eqs. 16-17, 19, 39, 44, 50, 66, 76-79 |
 //! | `correct` | velocities (and positions for beta > 0) | eqs. 37-38, 61 |
 //! | `limits` | the stability limits of the next step | eq. 60 |
@@ -389,32 +389,63 @@ fn extrapolate_walls<const D: usize>(
 /// and with eq. 78 the divergence-free part of its velocity gradient.
 fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &mut Scratch<D>) {
     let (kernel, grid, neighbours) = (config.kernel, &scratch.grid, scratch.neighbours.as_slice());
-    let velocity = config.reconstructed_viscosity;
+    let (velocity, csf, nf) = (config.reconstructed_viscosity, config.csf.as_ref(), p.n_fluid);
     let gather = |i: usize| {
         let (rho_i, u_i) = (neighbours[i].density, neighbours[i].velocity);
         let mut sums = renormalisation::Sums::default();
-        let sums_ref = &mut sums;
+        let mut normal_sums = surface_tension::NormalSums::default();
+        let (sums_ref, normal_sums_ref) = (&mut sums, &mut normal_sums);
         // move: the closure holds copies of what it reads (see fluid_rates).
-        grid.for_each_fluid_neighbour(&p.position, &p.position[i], move |j, x_ij, r| {
-            if j != i {
-                let (n, f) = (&neighbours[j], kernel.gradient_factor(r));
+        let visit = move |j: usize, x_ij: SVector<f64, D>, r: f64| {
+            if j == i {
+                return;
+            }
+            let (n, f) = (&neighbours[j], kernel.gradient_factor(r));
+            if j < nf {
                 sums_ref.add(&x_ij, f, n.volume, rho_i, n.density);
                 if velocity {
                     sums_ref.add_velocity(&x_ij, f, n.volume, &(n.velocity - u_i));
                 }
             }
-        });
-        sums
+            if let Some(csf) = csf {
+                normal_sums_ref.add(csf, &x_ij, r, f, n.volume, j >= nf);
+            }
+        };
+        // The CSF's first gather reads the walls too: one scan serves both.
+        if csf.is_some() {
+            grid.for_each_neighbour(&p.position, &p.position[i], visit);
+        } else {
+            grid.for_each_fluid_neighbour(&p.position, &p.position[i], visit);
+        }
+        (sums, normal_sums)
     };
-    if velocity {
-        let outputs = scratch.renormalised.par_iter_mut().zip(scratch.divergence_free_gradients.par_iter_mut());
-        outputs.enumerate().for_each(|(i, (out, gradient))| {
-            let sums = gather(i);
-            *out = renormalisation::finish(&sums);
+    let finish = |i: usize,
+                  out: &mut Renormalised<D>,
+                  gradient: Option<&mut SMatrix<f64, D, D>>,
+                  normals: Option<&mut surface_tension::Normals<D>>| {
+        let (sums, normal_sums) = gather(i);
+        *out = renormalisation::finish(&sums);
+        if let Some(gradient) = gradient {
             *gradient = viscosity::divergence_free_part(&renormalisation::velocity_gradient(&sums, &out.l));
-        });
-    } else {
-        scratch.renormalised.par_iter_mut().enumerate().for_each(|(i, out)| *out = renormalisation::finish(&gather(i)));
+        }
+        if let Some(normals) = normals {
+            *normals = normal_sums.finish();
+        }
+    };
+    let renormalised = scratch.renormalised.par_iter_mut().enumerate();
+    let (gradients, normals) = (&mut scratch.divergence_free_gradients, &mut scratch.csf.normals);
+    match (velocity, csf.is_some()) {
+        (false, false) => renormalised.for_each(|(i, out)| finish(i, out, None, None)),
+        (true, false) => {
+            renormalised.zip(gradients.par_iter_mut()).for_each(|((i, out), g)| finish(i, out, Some(g), None))
+        }
+        (false, true) => {
+            renormalised.zip(normals.par_iter_mut()).for_each(|((i, out), n)| finish(i, out, None, Some(n)))
+        }
+        (true, true) => renormalised
+            .zip(gradients.par_iter_mut())
+            .zip(normals.par_iter_mut())
+            .for_each(|(((i, out), g), n)| finish(i, out, Some(g), Some(n))),
     }
     scratch
         .neighbours
@@ -423,7 +454,8 @@ fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &m
         .for_each(|(n, r)| n.density_gradient = r.density_gradient);
 }
 
-/// The three CSF gathers into `scratch.csf.acceleration`.
+/// The three CSF gathers into `scratch.csf.acceleration`; the first is the renormalisation's
+/// when that runs.
 fn surface_tension_pass<const D: usize>(config: &Config<D>, csf: &Csf, p: &Particles<D>, scratch: &mut Scratch<D>) {
     let buffers = &mut scratch.csf;
     let nb = Neighbourhood {
@@ -434,13 +466,17 @@ fn surface_tension_pass<const D: usize>(config: &Config<D>, csf: &Csf, p: &Parti
         density: &p.density,
         n_fluid: p.n_fluid,
     };
-    buffers.normals.par_iter_mut().enumerate().for_each(|(i, out)| *out = surface_tension::normals(csf, &nb, i));
+    if !config.renormalises() {
+        buffers.normals.par_iter_mut().enumerate().for_each(|(i, out)| *out = surface_tension::normals(csf, &nb, i));
+    }
     let normals = &buffers.normals;
+    surface_tension::mark_surface_cells(csf, &scratch.grid, normals, &mut buffers.surface_cells);
+    let surface_cells = &buffers.surface_cells;
     buffers
         .smoothed
         .par_iter_mut()
         .enumerate()
-        .for_each(|(i, out)| *out = surface_tension::smoothed(csf, &nb, normals, i));
+        .for_each(|(i, out)| *out = surface_tension::smoothed(csf, &nb, normals, surface_cells, i));
     let smoothed = &buffers.smoothed;
     buffers
         .acceleration
@@ -600,4 +636,66 @@ fn fluid_rates<const D: usize>(
     }
     rates.diffusion = continuity::diffusion_rate(config.delta, h, c0, rates.diffusion);
     rates
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::Scene;
+    use crate::solver::Solver;
+
+    /// The default tank (the CSF and renormalised delta-SPH) after its start, which has
+    /// evaluated every buffer, and what the CSF gathers read.
+    fn default_tank() -> Solver<2> {
+        Solver::<2>::new(&Scene::default(), TankKinematics::default()).unwrap()
+    }
+
+    fn neighbourhood<'a>(solver: &'a Solver<2>) -> Neighbourhood<'a, 2> {
+        let (p, scratch) = (&solver.state.particles, &solver.scratch);
+        Neighbourhood {
+            grid: &scratch.grid,
+            kernel: &solver.config.kernel,
+            positions: &p.position,
+            mass: &p.mass,
+            density: &p.density,
+            n_fluid: p.n_fluid,
+        }
+    }
+
+    /// The CSF's first gather (eq. 25) runs inside the renormalisation's when that runs: it
+    /// must give, bit for bit, the normals of the gather on its own.
+    #[test]
+    fn the_csf_normals_of_the_shared_gather_are_those_of_their_own() {
+        let solver = default_tank();
+        assert!(solver.config.renormalises());
+        let csf = solver.config.csf.as_ref().expect("the default tank runs the CSF");
+        let nb = neighbourhood(&solver);
+        for (i, shared) in solver.scratch.csf.normals.iter().enumerate() {
+            let own = surface_tension::normals(csf, &nb, i);
+            assert_eq!((shared.normal, shared.colour_gradient), (own.normal, own.colour_gradient), "particle {i}");
+            assert_eq!(shared.min_eigenvalue.to_bits(), own.min_eigenvalue.to_bits(), "particle {i}");
+        }
+    }
+
+    /// The second gather skips the particles with no cell in reach that holds a surface
+    /// particle: it must give what the gather over every particle gives.
+    #[test]
+    fn the_second_csf_gather_skips_only_particles_out_of_the_surface_reach() {
+        let solver = default_tank();
+        let csf = solver.config.csf.as_ref().expect("the default tank runs the CSF");
+        let (nb, buffers) = (neighbourhood(&solver), &solver.scratch.csf);
+        let every_cell = vec![true; solver.scratch.grid.n_cells()];
+        let grid = &solver.scratch.grid;
+        let positions = &solver.state.particles.position[..buffers.smoothed.len()];
+        let skipped = positions.iter().filter(|x| !grid.any_marked_in_reach(x, &buffers.surface_cells)).count();
+        assert!(skipped > positions.len() / 4, "{skipped} particles skipped");
+        for (i, kept) in buffers.smoothed.iter().enumerate() {
+            let full = surface_tension::smoothed(csf, &nb, &buffers.normals, &every_cell, i);
+            assert_eq!(
+                (kept.surface, kept.reach, kept.direction, kept.curvature_normal),
+                (full.surface, full.reach, full.direction, full.curvature_normal),
+                "particle {i}"
+            );
+        }
+    }
 }

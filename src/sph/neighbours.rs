@@ -93,6 +93,23 @@ impl<const D: usize> CellGrid<D> {
         index
     }
 
+    pub fn n_cells(&self) -> usize {
+        self.n_cells
+    }
+
+    /// The cell that particle i was sorted into.
+    pub fn cell_of(&self, i: usize) -> usize {
+        self.key_of[i] as usize % self.n_cells
+    }
+
+    /// Whether a cell in the stencil around x is marked (`marked[c]` for cell c): every
+    /// particle within the support of x lies in one.
+    pub fn any_marked_in_reach(&self, x: &SVector<f64, D>, marked: &[bool]) -> bool {
+        let mut any = false;
+        self.for_each_run(x, |run, _| any = any || marked[run.first..=run.last].contains(&true));
+        any
+    }
+
     /// Heap held by the grid [bytes].
     pub fn memory_bytes(&self) -> usize {
         4 * (self.key_start.capacity() + self.sorted.capacity() + self.key_of.capacity())

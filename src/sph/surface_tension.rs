@@ -1,7 +1,9 @@
 //! Continuum surface force (Brackbill et al. 1992), docs/formulation.md eqs. 25-36, and its
 //! divergence form, eq. 40. Three gathers per liquid particle, run only when a CSF model is on:
 //! normals and the surface flag, then the smoothed normal with the contact angle, then the
-//! curvature and the acceleration.
+//! curvature and the acceleration. The solver takes the first gather's sums in its
+//! renormalisation's gather when that runs (`NormalSums`), and the second gather skips the
+//! particles with no surface particle in reach (`mark_surface_cells`).
 //!
 //! Signs: with grad_i W_ij = F x_ij (F < 0), -sum_j grad_i W_ij V_j points out of the liquid, so
 //! n_i (eq. 25) is the outward normal; eq. 33 is then +div n, which is +1/R on a convex 2D
@@ -101,6 +103,8 @@ impl<const D: usize> Default for Smoothed<D> {
 pub struct Buffers<const D: usize> {
     pub normals: Vec<Normals<D>>,
     pub smoothed: Vec<Smoothed<D>>,
+    /// One flag per grid cell: it holds a surface particle.
+    pub surface_cells: Vec<bool>,
     pub acceleration: Vec<SVector<f64, D>>,
 }
 
@@ -109,6 +113,7 @@ impl<const D: usize> Buffers<D> {
         Self {
             normals: vec![Normals::default(); n_fluid],
             smoothed: vec![Smoothed::default(); n_fluid],
+            surface_cells: Vec::new(),
             acceleration: vec![SVector::zeros(); n_fluid],
         }
     }
@@ -116,6 +121,7 @@ impl<const D: usize> Buffers<D> {
     pub fn memory_bytes(&self) -> usize {
         self.normals.capacity() * size_of::<Normals<D>>()
             + self.smoothed.capacity() * size_of::<Smoothed<D>>()
+            + self.surface_cells.capacity()
             + self.acceleration.capacity() * size_of::<SVector<f64, D>>()
     }
 }
@@ -137,30 +143,88 @@ impl<const D: usize> Neighbourhood<'_, D> {
     }
 }
 
-/// First gather: the colour gradient and B_i over liquid and wall neighbours, eq. 25 from
-/// them, the surface test on B_i, and the wall sums of eq. 27.
-pub fn normals<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, i: usize) -> Normals<D> {
-    let mut b = SMatrix::<f64, D, D>::zeros();
-    let mut colour_gradient = SVector::<f64, D>::zeros();
-    let mut wall = contact_angle::WallNormalSums::default();
-    nb.grid.for_each_neighbour(nb.positions, &nb.positions[i], |j, x_ij, r| {
-        if j == i {
-            return;
-        }
-        let grad_v = x_ij * (nb.kernel.gradient_factor(r) * nb.volume(j));
-        b -= x_ij * grad_v.transpose();
-        colour_gradient -= grad_v;
-        if j >= nb.n_fluid && csf.form == Form::ContactAngle {
-            wall.add(&grad_v, r);
-        }
-    });
-    let l = linalg::inverse(&b, SINGULAR_DETERMINANT).unwrap_or_else(SMatrix::identity);
-    // eq. 25: n_i = -L_i sum_j grad W_ij V_j
-    Normals { normal: l * colour_gradient, colour_gradient, min_eigenvalue: linalg::min_eigenvalue_symmetric(&b), wall }
+/// The first gather's sums around liquid particle i over its liquid and wall neighbours j != i.
+#[derive(Clone, Copy, Debug)]
+pub struct NormalSums<const D: usize> {
+    b: SMatrix<f64, D, D>,
+    colour_gradient: SVector<f64, D>,
+    wall: contact_angle::WallNormalSums<D>,
 }
 
-/// Second gather: eq. 26 over the surface neighbours, then eqs. 27-32 near a wall.
-pub fn smoothed<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, normals: &[Normals<D>], i: usize) -> Smoothed<D> {
+impl<const D: usize> Default for NormalSums<D> {
+    fn default() -> Self {
+        Self { b: SMatrix::zeros(), colour_gradient: SVector::zeros(), wall: contact_angle::WallNormalSums::default() }
+    }
+}
+
+impl<const D: usize> NormalSums<D> {
+    /// Adds neighbour j at x_ij = x_i - x_j, |x_ij| = r, with grad W = F x_ij and V_j; `wall`
+    /// says j is a wall particle.
+    #[inline]
+    pub fn add(&mut self, csf: &Csf, x_ij: &SVector<f64, D>, r: f64, gradient_factor: f64, v_j: f64, wall: bool) {
+        let grad_v = x_ij * (gradient_factor * v_j);
+        self.b -= x_ij * grad_v.transpose();
+        self.colour_gradient -= grad_v;
+        if wall && csf.form == Form::ContactAngle {
+            self.wall.add(&grad_v, r);
+        }
+    }
+
+    /// Eq. 25 and the surface test from the sums.
+    pub fn finish(&self) -> Normals<D> {
+        let l = linalg::inverse(&self.b, SINGULAR_DETERMINANT).unwrap_or_else(SMatrix::identity);
+        // eq. 25: n_i = -L_i sum_j grad W_ij V_j
+        Normals {
+            normal: l * self.colour_gradient,
+            colour_gradient: self.colour_gradient,
+            min_eigenvalue: linalg::min_eigenvalue_symmetric(&self.b),
+            wall: self.wall,
+        }
+    }
+}
+
+/// First gather: the colour gradient and B_i over liquid and wall neighbours, eq. 25 from
+/// them, the surface test on B_i, and the wall sums of eq. 27. (The solver folds it into the
+/// renormalisation's gather when that runs: `NormalSums`.)
+pub fn normals<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, i: usize) -> Normals<D> {
+    let mut sums = NormalSums::default();
+    nb.grid.for_each_neighbour(nb.positions, &nb.positions[i], |j, x_ij, r| {
+        if j != i {
+            sums.add(csf, &x_ij, r, nb.kernel.gradient_factor(r), nb.volume(j), j >= nb.n_fluid);
+        }
+    });
+    sums.finish()
+}
+
+/// Marks the cells that hold a surface particle (`surface_cells`, one flag per cell of the
+/// grid), so that the second gather skips the particles with none in reach.
+pub fn mark_surface_cells<const D: usize>(
+    csf: &Csf,
+    grid: &CellGrid<D>,
+    normals: &[Normals<D>],
+    surface_cells: &mut Vec<bool>,
+) {
+    surface_cells.clear();
+    surface_cells.resize(grid.n_cells(), false);
+    for (i, n) in normals.iter().enumerate() {
+        if n.min_eigenvalue <= csf.threshold {
+            surface_cells[grid.cell_of(i)] = true;
+        }
+    }
+}
+
+/// Second gather: eq. 26 over the surface neighbours, then eqs. 27-32 near a wall; nothing
+/// where no cell in reach holds a surface particle (`mark_surface_cells`).
+pub fn smoothed<const D: usize>(
+    csf: &Csf,
+    nb: &Neighbourhood<D>,
+    normals: &[Normals<D>],
+    surface_cells: &[bool],
+    i: usize,
+) -> Smoothed<D> {
+    if !nb.grid.any_marked_in_reach(&nb.positions[i], surface_cells) {
+        return Smoothed::default();
+    }
     let is_surface = |j: usize| normals[j].min_eigenvalue <= csf.threshold;
     let (mut sum, mut weight) = (SVector::<f64, D>::zeros(), 0.0);
     nb.grid.for_each_fluid_neighbour(nb.positions, &nb.positions[i], |j, _, r| {
