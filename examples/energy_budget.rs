@@ -5,7 +5,7 @@
 //!
 //!     cargo run --release --example energy_budget [-- --along 40]
 //!     cargo run --release --example energy_budget -- --along 25 --artificial-viscosity reconstructed --laminar-operator monaghan-cleary
-//!     cargo run --release --example energy_budget -- --along 25 --artificial-viscosity reconstructed --laminar-operator monaghan-cleary --surface-tension none
+//!     cargo run --release --example energy_budget -- --along 25 --artificial-viscosity reconstructed --laminar-operator monaghan-cleary --surface-tension none [--delta 0.03]
 //!
 //! The damping ratio of a term is zeta = -W / (2 omega_1 int E_s dt), since a mode that decays as
 //! exp(-zeta omega t) loses 2 zeta omega E_s per unit time, with the mode's energy
@@ -43,6 +43,9 @@ struct Options {
     /// The CSF's free-surface threshold on the smallest eigenvalue of B_i.
     #[arg(long)]
     surface_threshold: Option<f64>,
+    /// The density diffusion's delta in every case (eq. 19; the scenes' 0.1 when absent).
+    #[arg(long)]
+    delta: Option<f64>,
 }
 
 #[derive(Clone, Copy, PartialEq, clap::ValueEnum)]
@@ -63,8 +66,11 @@ enum Operator {
     MonaghanCleary,
 }
 
-/// The scene's numerics with the options' forms.
-fn with_forms(s: &mut Scene, options: &Options) {
+/// The scene's numerics with the options' forms and delta.
+fn with_numerics(s: &mut Scene, options: &Options) {
+    if let Some(delta) = options.delta {
+        s.numerics.delta = delta;
+    }
     s.numerics.artificial_viscosity = match options.artificial_viscosity {
         Form::Monaghan => ArtificialViscosity::Monaghan,
         Form::Reconstructed => ArtificialViscosity::Reconstructed,
@@ -84,7 +90,7 @@ fn cases(options: &Options) -> Vec<Case> {
     let (along, periods) = (options.along, options.periods);
     let free_decay = |mut s: Scene| {
         s.numerics.dx = s.tank.length / along;
-        with_forms(&mut s, options);
+        with_numerics(&mut s, options);
         s.motion = Motion::FreeDecay { amplitude: 0.02 * s.tank.length };
         let omega = first_mode(&s);
         s.output.end_time = periods * 2.0 * std::f64::consts::PI / omega;
