@@ -386,7 +386,8 @@ fn extrapolate_walls<const D: usize>(
 }
 
 /// L_i and the renormalised density gradient of each liquid particle, over liquid neighbours,
-/// and with eq. 78 the divergence-free part of its velocity gradient.
+/// and with eq. 78 the divergence-free part of its velocity gradient; with the CSF also its
+/// normals (eq. 25, over liquid and wall neighbours) into `scratch.csf.normals`.
 fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &mut Scratch<D>) {
     let (kernel, grid, neighbours) = (config.kernel, &scratch.grid, scratch.neighbours.as_slice());
     let (velocity, csf, nf) = (config.reconstructed_viscosity, config.csf.as_ref(), p.n_fluid);
