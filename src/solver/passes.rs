@@ -459,14 +459,7 @@ fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &m
 /// when that runs.
 fn surface_tension_pass<const D: usize>(config: &Config<D>, csf: &Csf, p: &Particles<D>, scratch: &mut Scratch<D>) {
     let buffers = &mut scratch.csf;
-    let nb = Neighbourhood {
-        grid: &scratch.grid,
-        kernel: &config.kernel,
-        positions: &p.position,
-        mass: &p.mass,
-        density: &p.density,
-        n_fluid: p.n_fluid,
-    };
+    let nb = csf_neighbourhood(config, p, &scratch.grid);
     if !config.renormalises() {
         buffers.normals.par_iter_mut().enumerate().for_each(|(i, out)| *out = surface_tension::normals(csf, &nb, i));
     }
@@ -484,6 +477,22 @@ fn surface_tension_pass<const D: usize>(config: &Config<D>, csf: &Csf, p: &Parti
         .par_iter_mut()
         .enumerate()
         .for_each(|(i, out)| *out = surface_tension::csf_acceleration(csf, &nb, normals, smoothed, i));
+}
+
+/// What the CSF gathers read of the particles.
+fn csf_neighbourhood<'a, const D: usize>(
+    config: &'a Config<D>,
+    p: &'a Particles<D>,
+    grid: &'a CellGrid<D>,
+) -> Neighbourhood<'a, D> {
+    Neighbourhood {
+        grid,
+        kernel: &config.kernel,
+        positions: &p.position,
+        mass: &p.mass,
+        density: &p.density,
+        n_fluid: p.n_fluid,
+    }
 }
 
 /// Eqs. 76-77 on a liquid particle, after every other term so that the law's added mass takes
@@ -651,16 +660,8 @@ mod tests {
         Solver::<2>::new(&Scene::default(), TankKinematics::default()).unwrap()
     }
 
-    fn neighbourhood<'a>(solver: &'a Solver<2>) -> Neighbourhood<'a, 2> {
-        let (p, scratch) = (&solver.state.particles, &solver.scratch);
-        Neighbourhood {
-            grid: &scratch.grid,
-            kernel: &solver.config.kernel,
-            positions: &p.position,
-            mass: &p.mass,
-            density: &p.density,
-            n_fluid: p.n_fluid,
-        }
+    fn neighbourhood(solver: &Solver<2>) -> Neighbourhood<'_, 2> {
+        csf_neighbourhood(&solver.config, &solver.state.particles, &solver.scratch.grid)
     }
 
     /// The CSF's first gather (eq. 25) runs inside the renormalisation's when that runs: it

@@ -53,6 +53,13 @@ pub struct Csf {
     pub contact_angle: ContactAngle,
 }
 
+impl Csf {
+    /// The surface test: the smallest eigenvalue of B_i at or below the threshold.
+    pub fn is_surface<const D: usize>(&self, normals: &Normals<D>) -> bool {
+        normals.min_eigenvalue <= self.threshold
+    }
+}
+
 /// What the first gather finds around liquid particle i.
 #[derive(Clone, Copy, Debug)]
 pub struct Normals<const D: usize> {
@@ -207,7 +214,7 @@ pub fn mark_surface_cells<const D: usize>(
     surface_cells.clear();
     surface_cells.resize(grid.n_cells(), false);
     for (i, n) in normals.iter().enumerate() {
-        if n.min_eigenvalue <= csf.threshold {
+        if csf.is_surface(n) {
             surface_cells[grid.cell_of(i)] = true;
         }
     }
@@ -225,7 +232,7 @@ pub fn smoothed<const D: usize>(
     if !nb.grid.any_marked_in_reach(&nb.positions[i], surface_cells) {
         return Smoothed::default();
     }
-    let is_surface = |j: usize| normals[j].min_eigenvalue <= csf.threshold;
+    let is_surface = |j: usize| csf.is_surface(&normals[j]);
     let (mut sum, mut weight) = (SVector::<f64, D>::zeros(), 0.0);
     nb.grid.for_each_fluid_neighbour(nb.positions, &nb.positions[i], |j, _, r| {
         if is_surface(j) {
