@@ -131,7 +131,7 @@
     <!-- 36 --><ScalarVariable name="physics.wall_model" valueReference="29" description="the no-slip walls' Stokes layers as a wall shear on the liquid beside them (formulation eq. 77) instead of resolved by the laminar term: 0 off, 1 on, 2 auto (on where the layer is thinner than one particle spacing)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
-    <!-- 37 --><ScalarVariable name="numerics.settle" valueReference="32" description="settle the liquid at initialisation so that it starts at rest in hydrostatic equilibrium (formulation eq. 80; one first-mode period under a drag, then the clock starts at 0): 0 off, 1 on, 2 auto (on for a layer in a walled tank under gravity on from the start)" causality="parameter" variability="fixed" initial="exact">
+    <!-- 37 --><ScalarVariable name="numerics.settle" valueReference="32" description="settle the liquid at initialisation so that it starts at rest in hydrostatic equilibrium (formulation eq. 80; one first-mode period under a drag, let go over half a period more, then the clock starts at 0): 0 off, 1 on, 2 auto (on for a layer in a walled tank under gravity on from the start)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
     <!-- 38 --><ScalarVariable name="tank.acceleration.x" valueReference="100" description="acceleration of the tank's reference point (the pivot, tank.reference_point) relative to an inertial frame, along x (tank axes)" causality="input" variability="continuous">

@@ -45,6 +45,25 @@ fn the_default_tank_starts_in_equilibrium() {
     assert!(rms(&as_built[1..]) > 10.0 * BAR);
 }
 
+/// The same tank in 3D (5 mm breadth, its front and back walls as particles), at L/16 so that
+/// a CI run can afford it.
+#[test]
+fn the_default_tank_in_3d_starts_in_equilibrium() {
+    let mut scene = Scene { dimension: 3, ..Scene::default() };
+    scene.numerics.dx = scene.tank.length / 16.0;
+    let settled = sloshing_force_over_the_start(&scene);
+    scene.numerics.settle = Switch::Off;
+    let as_built = sloshing_force_over_the_start(&scene);
+    eprintln!(
+        "3D, |F_slosh| / m g: settled {:.2e} at t = 0, rms {:.2e} over 50 ms; as built, rms {:.2e}",
+        settled[0],
+        rms(&settled[1..]),
+        rms(&as_built[1..])
+    );
+    assert!(settled[0] <= BAR && rms(&settled[1..]) <= BAR);
+    assert!(rms(&as_built[1..]) > 10.0 * BAR);
+}
+
 /// Issue 14: started at a pitch of 5 degrees (the FMU's `tank.angle.y` at initialisation),
 /// the default tank without surface tension settles level in the world, built as the tilted
 /// layer of formulation eq. 83 and held under gravity in tank axes: at rest under the tilt its

@@ -507,7 +507,7 @@ pub static VARIABLES: &[Variable] = &[
         "numerics.settle",
         32,
         3,
-        "settle the liquid at initialisation so that it starts at rest in hydrostatic equilibrium (formulation eq. 80; one first-mode period under a drag, then the clock starts at 0): 0 off, 1 on, 2 auto (on for a layer in a walled tank under gravity on from the start)",
+        "settle the liquid at initialisation so that it starts at rest in hydrostatic equilibrium (formulation eq. 80; one first-mode period under a drag, let go over half a period more, then the clock starts at 0): 0 off, 1 on, 2 auto (on for a layer in a walled tank under gravity on from the start)",
         switch!(scene.numerics.settle),
     ),
     input(

@@ -11,13 +11,18 @@ use crate::sph::stokes_layer::StokesLayer;
 /// particle spacings, sqrt(2 nu / omega_1) / dx; thicker ones the laminar term resolves.
 pub const WALL_MODEL_BELOW: f64 = 1.0;
 
-/// The settled start (eq. 80) lasts this many first-mode periods.
+/// The settled start (eq. 80) drags the liquid at full strength for this many first-mode
+/// periods,
 pub const SETTLING_PERIODS: f64 = 1.0;
+/// then lets it go over this many more: about five acoustic periods in the default tank.
+pub const FADE_PERIODS: f64 = 0.5;
 
-/// The settled start (eq. 80): a drag of `drag_rate` over `duration`, before t = 0.
+/// The settled start (eq. 80): a drag of `drag_rate` over `duration`, then fading to nothing
+/// over `fade`, before t = 0.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Settling {
     pub duration: f64,
+    pub fade: f64,
     /// 2 omega_1: critical damping for the first mode [1/s].
     pub drag_rate: f64,
 }
@@ -93,6 +98,7 @@ impl Scene {
     fn settling(&self, omega: f64) -> Option<Settling> {
         self.numerics.settle.is_on(|| self.can_settle()).then(|| Settling {
             duration: SETTLING_PERIODS * 2.0 * std::f64::consts::PI / omega,
+            fade: FADE_PERIODS * 2.0 * std::f64::consts::PI / omega,
             drag_rate: 2.0 * omega,
         })
     }
@@ -182,8 +188,8 @@ impl Scene {
         }
         lines.push(match resolved.settling {
             Some(s) => format!(
-                "settled start (eq. 80): {:.4} s under a drag of {:.1} /s before t = 0, then at rest",
-                s.duration, s.drag_rate
+                "settled start (eq. 80): {:.4} s under a drag of {:.1} /s, let go over {:.4} s, before t = 0",
+                s.duration, s.drag_rate, s.fade
             ),
             None => "start as built: the lattice is not settled (numerics.settle)".into(),
         });

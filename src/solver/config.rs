@@ -4,7 +4,7 @@ use crate::scene::motion::Gravity;
 use crate::scene::{ArtificialViscosity, DensityDiffusion, LaminarOperator, Scene, SurfaceTensionModel, WallSlip};
 use crate::solver::frame::{Hold, TankFrame, TankKinematics, to_solver, to_world};
 use crate::solver::geometry;
-use crate::solver::settling::{self, Settle};
+use crate::solver::settling;
 use crate::solver::state::{Frozen, Rigid};
 use crate::sph::contact_angle::ContactAngle;
 use crate::sph::eos::Tait;
@@ -60,8 +60,8 @@ pub struct Config<const D: usize> {
     /// sigma / rho0 of the surface-tension model that is on, for the capillary step limit.
     pub capillarity: Option<f64>,
     pub reference_point: Vector3<f64>,
-    /// The settled start before t = 0 (eq. 80); None without one.
-    pub settle: Option<Settle>,
+    /// The hold of the settled start before t = 0 (eq. 80); None without one.
+    pub settle: Option<Hold>,
     /// What holds the liquid while it settles (eq. 80); None when it runs free.
     pub hold: Option<Hold>,
 }
@@ -136,7 +136,7 @@ impl<const D: usize> Config<D> {
     pub fn frame(&self, kinematics: &TankKinematics, t: f64) -> TankFrame<D> {
         let gravity = if self.body_force { self.gravity.at(t) } else { Vector3::zeros() };
         let kinematics = if self.body_force { *kinematics } else { TankKinematics::default() };
-        TankFrame::new(&gravity, &kinematics, &self.reference_point).held(self.hold)
+        TankFrame::new(&gravity, &kinematics, &self.reference_point).held(self.hold, t)
     }
 }
 

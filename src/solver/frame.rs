@@ -117,8 +117,10 @@ impl<const D: usize> Rotation<D> {
 /// and the body force under which the built free surface z = H + eta(x) is level.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Hold {
-    /// The drag -rate u [1/s].
+    /// The drag -rate u at full strength [1/s].
     pub drag_rate: f64,
+    /// The drag fades out between these times [s] (`Hold::drag_rate_at`).
+    pub fade: [f64; 2],
     /// eta(x) = amplitude cos(wavenumber x), the free-decay scene's first mode (0 for a level
     /// surface).
     pub amplitude: f64,
@@ -126,6 +128,18 @@ pub struct Hold {
     /// sigma k^2 / rho0: the surface's capillary pressure sigma k^2 eta, per rho0 eta, that the
     /// hold balances too [m/s^2].
     pub capillary_stiffness: f64,
+}
+
+impl Hold {
+    /// The drag's rate at time t: full before the fade, then a half cosine down to 0 at its
+    /// end (eq. 80). Let go slowly against the acoustic period, the liquid keeps the slow creep
+    /// under which it stands in balance; cut at once, the force that held that creep sets the
+    /// liquid ringing.
+    pub fn drag_rate_at(&self, t: f64) -> f64 {
+        let [start, end] = self.fade;
+        let s = ((t - start) / (end - start)).clamp(0.0, 1.0);
+        self.drag_rate * 0.5 * (1.0 + (std::f64::consts::PI * s).cos())
+    }
 }
 
 /// Body forces per unit mass seen by the liquid in the tank frame.
@@ -154,9 +168,9 @@ impl<const D: usize> TankFrame<D> {
         }
     }
 
-    /// The same frame while the liquid settles, held by `hold`.
-    pub fn held(self, hold: Option<Hold>) -> Self {
-        Self { hold, ..self }
+    /// The same frame while the liquid settles, held by `hold` as it stands at time t.
+    pub fn held(self, hold: Option<Hold>, t: f64) -> Self {
+        Self { hold: hold.map(|hold| Hold { drag_rate: hold.drag_rate_at(t), ..hold }), ..self }
     }
 
     /// Gravity in the solver's (the tank's) axes.
@@ -226,12 +240,13 @@ mod tests {
 
     #[test]
     fn the_hold_levels_the_built_surface_and_drags() {
-        let hold = Hold { drag_rate: 2.0, amplitude: 0.01, wavenumber: 3.0, capillary_stiffness: 0.5 };
+        let hold =
+            Hold { drag_rate: 2.0, fade: [1.0, 2.0], amplitude: 0.01, wavenumber: 3.0, capillary_stiffness: 0.5 };
         // gravity with a horizontal part (the built surface is tilted to balance it) in a tank
         // accelerating along x (its inertial force is cancelled)
         let gravity = Vector3::new(0.5, 0.0, -9.81);
         let kinematics = TankKinematics::translation(Vector3::new(1.0, 0.0, 0.0));
-        let frame = TankFrame::<2>::new(&gravity, &kinematics, &Vector3::zeros()).held(Some(hold));
+        let frame = TankFrame::<2>::new(&gravity, &kinematics, &Vector3::zeros()).held(Some(hold), 0.5);
         let (x, u) = (SVector::<f64, 2>::new(0.4, 0.1), SVector::<f64, 2>::new(0.1, -0.2));
         let b = frame.body_acceleration(&x, &u);
         // the force balance of p = rho g (H + s x + eta(x) - z) + sigma k^2 eta(x), s = 0.5 / 9.81:
@@ -239,6 +254,15 @@ mod tests {
         let eta_slope = -0.01 * 3.0 * (3.0 * 0.4_f64).sin();
         assert!((b[0] - (0.5 + (9.81 + 0.5) * eta_slope - 2.0 * 0.1)).abs() < 1e-15);
         assert!((b[1] - (-9.81 + 2.0 * 0.2)).abs() < 1e-15);
+    }
+
+    /// The drag is whole before its fade, half at the fade's middle, and gone at its end.
+    #[test]
+    fn the_drag_fades_as_a_half_cosine() {
+        let hold = Hold { drag_rate: 2.0, fade: [1.0, 2.0], amplitude: 0.0, wavenumber: 1.0, capillary_stiffness: 0.0 };
+        assert_eq!(hold.drag_rate_at(0.5), 2.0);
+        assert!((hold.drag_rate_at(1.5) - 1.0).abs() < 1e-15);
+        assert!(hold.drag_rate_at(2.0).abs() < 1e-15 && hold.drag_rate_at(3.0).abs() < 1e-15);
     }
 
     /// A tank pitched by theta about y: gravity (0, 0, -g) in world axes reads

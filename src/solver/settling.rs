@@ -1,8 +1,8 @@
 //! The settled start (docs/formulation.md eq. 80): before t = 0 the liquid runs under the
 //! scheme's own forces, held by a drag and by the body force under which the built free surface
-//! is level, until the lattice has found the discrete equilibrium; then its velocities are
-//! zeroed and the clock starts. Without it, the lattice as built is out of equilibrium at the
-//! walls and the free surface, and rings at its acoustic period for the first periods of a run.
+//! is level, until the lattice has found the discrete equilibrium; then the drag fades out and
+//! the clock starts. Without it, the lattice as built is out of equilibrium at the walls and the
+//! free surface, and rings at its acoustic period for the first periods of a run.
 
 use super::{Solver, SolverError};
 use crate::scene::resolve::Resolved;
@@ -10,26 +10,18 @@ use crate::scene::{Motion, Scene};
 use crate::solver::config::Config;
 use crate::solver::frame::{Hold, TankKinematics};
 use crate::solver::geometry::level_slopes;
-use nalgebra::SVector;
 use std::f64::consts::PI;
 
-/// How the liquid settles before t = 0: for how long, and held by what.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Settle {
-    pub duration: f64,
-    pub hold: Hold,
-}
-
 impl<const D: usize> Solver<D> {
-    /// Settles the liquid under the tank motion at t = 0, then restarts the clock at rest.
-    pub(super) fn settle(&mut self, settle: Settle, kinematics: TankKinematics) -> Result<(), SolverError> {
-        self.config.hold = Some(settle.hold);
-        let settled = self.advance_to(settle.duration, &|_| kinematics);
+    /// Settles the liquid under the tank motion at t = 0, then restarts the clock. The liquid
+    /// keeps the velocities it has when the drag has faded: zeroed, the density diffusion's
+    /// change at rest would set it ringing (docs/coupling.md, settled start).
+    pub(super) fn settle(&mut self, hold: Hold, kinematics: TankKinematics) -> Result<(), SolverError> {
+        self.config.hold = Some(hold);
+        let settled = self.advance_to(hold.fade[1], &|_| kinematics);
         self.config.hold = None;
         settled.map_err(|e| SolverError::Settling(Box::new(e)))?;
         self.settling_steps = self.state.steps;
-        let p = &mut self.state.particles;
-        p.velocity[..p.n_fluid].fill(SVector::zeros());
         self.start(kinematics);
         Ok(())
     }
@@ -45,10 +37,10 @@ pub(super) fn built_slopes<const D: usize>(scene: &Scene, config: &Config<D>, ki
     if rise < scene.fill.height && scene.fill.height + rise < scene.tank.height { slopes } else { [0.0; 2] }
 }
 
-/// The settled start the scene asks for, if any: its duration and drag, and the free-decay
-/// scene's first mode to hold (a level surface otherwise) under gravity and the surface tension
-/// that runs.
-pub fn plan(scene: &Scene, resolved: &Resolved) -> Option<Settle> {
+/// The settled start the scene asks for, if any: its drag and when it fades, and the
+/// free-decay scene's first mode to hold (a level surface otherwise) under gravity and the
+/// surface tension that runs. It ends when the drag has faded.
+pub fn plan(scene: &Scene, resolved: &Resolved) -> Option<Hold> {
     let settling = resolved.settling?;
     let amplitude = match scene.motion {
         Motion::FreeDecay { amplitude } => amplitude,
@@ -56,8 +48,6 @@ pub fn plan(scene: &Scene, resolved: &Resolved) -> Option<Settle> {
     };
     let wavenumber = PI / scene.tank.length;
     let capillary_stiffness = resolved.sigma_over_rho * wavenumber * wavenumber;
-    Some(Settle {
-        duration: settling.duration,
-        hold: Hold { drag_rate: settling.drag_rate, amplitude, wavenumber, capillary_stiffness },
-    })
+    let fade = [settling.duration, settling.duration + settling.fade];
+    Some(Hold { drag_rate: settling.drag_rate, fade, amplitude, wavenumber, capillary_stiffness })
 }
