@@ -99,6 +99,8 @@ fn cases(options: &Options) -> Vec<Case> {
     };
     let mut metre = example_scene("free_decay");
     metre.physics.wall_slip = WallSlip::FreeSlip;
+    let mut metre_without_artificial = metre.clone();
+    metre_without_artificial.numerics.alpha = 0.0;
     let mut millimetre = example_scene("capillary_sloshing");
     let mut capillarity = "CSF 90 deg";
     if options.surface_tension == Capillarity::None {
@@ -120,6 +122,7 @@ fn cases(options: &Options) -> Vec<Case> {
     side_walls.physics.side_walls = Switch::On;
     vec![
         Case { name: "metre tank, free-slip".into(), scene: free_decay(metre) },
+        Case { name: "same, alpha = 0".into(), scene: free_decay(metre_without_artificial) },
         Case { name: format!("millimetre tank ({capillarity}), free-slip"), scene: free_decay(millimetre) },
         Case { name: "same, alpha = 0".into(), scene: free_decay(no_artificial) },
         Case { name: "same, no-slip, laminar on, walls resolved".into(), scene: free_decay(no_slip) },
