@@ -25,24 +25,28 @@ fn rms(v: &[f64]) -> f64 {
     (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt()
 }
 
-/// The FMU's default tank (CSF on) at its default spacing, L/40.
-#[test]
-fn the_default_tank_starts_in_equilibrium() {
-    let mut scene = Scene::default();
+/// The scene settled meets the bar at t = 0 and over the first 50 ms; as built it rings far
+/// above it, so the bar tells the two starts apart.
+fn starts_in_equilibrium(label: &str, mut scene: Scene) {
     let settled = sloshing_force_over_the_start(&scene);
     scene.numerics.settle = Switch::Off;
     let as_built = sloshing_force_over_the_start(&scene);
     let (max, rms_settled) = (settled[1..].iter().cloned().fold(0.0, f64::max), rms(&settled[1..]));
     eprintln!(
-        "|F_slosh| / m g: settled {:.2e} at t = 0, rms {rms_settled:.2e} and max {max:.2e} over 50 ms; as built {:.2e} at t = 0, rms {:.2e}",
+        "{label}, |F_slosh| / m g: settled {:.2e} at t = 0, rms {rms_settled:.2e} and max {max:.2e} over 50 ms; as built {:.2e} at t = 0, rms {:.2e}",
         settled[0],
         as_built[0],
         rms(&as_built[1..])
     );
     assert!(settled[0] <= BAR);
     assert!(rms_settled <= BAR);
-    // The bar tells the two starts apart: the lattice as built rings far above it.
     assert!(rms(&as_built[1..]) > 10.0 * BAR);
+}
+
+/// The FMU's default tank (CSF on) at its default spacing, L/40.
+#[test]
+fn the_default_tank_starts_in_equilibrium() {
+    starts_in_equilibrium("2D", Scene::default());
 }
 
 /// The same tank in 3D (5 mm breadth, its front and back walls as particles), at L/16 so that
@@ -51,17 +55,7 @@ fn the_default_tank_starts_in_equilibrium() {
 fn the_default_tank_in_3d_starts_in_equilibrium() {
     let mut scene = Scene { dimension: 3, ..Scene::default() };
     scene.numerics.dx = scene.tank.length / 16.0;
-    let settled = sloshing_force_over_the_start(&scene);
-    scene.numerics.settle = Switch::Off;
-    let as_built = sloshing_force_over_the_start(&scene);
-    eprintln!(
-        "3D, |F_slosh| / m g: settled {:.2e} at t = 0, rms {:.2e} over 50 ms; as built, rms {:.2e}",
-        settled[0],
-        rms(&settled[1..]),
-        rms(&as_built[1..])
-    );
-    assert!(settled[0] <= BAR && rms(&settled[1..]) <= BAR);
-    assert!(rms(&as_built[1..]) > 10.0 * BAR);
+    starts_in_equilibrium("3D", scene);
 }
 
 /// Issue 14: started at a pitch of 5 degrees (the FMU's `tank.angle.y` at initialisation),
