@@ -46,14 +46,13 @@ fn watch(scene: &Scene) -> Start {
 }
 
 fn main() {
-    let mut metre_at_rest = example_scene("hydrostatic");
-    metre_at_rest.fluid.gravity_ramp_time = 0.0;
+    let metre_at_rest = example_scene("hydrostatic");
     let mut default_3d = Scene { dimension: 3, ..Scene::default() };
     default_3d.numerics.dx = default_3d.tank.length / 16.0;
     let cases = [
         ("the FMU's default tank (11.3 mm, CSF, L/40)", Scene::default()),
         ("the same tank in 3D (5 mm breadth, L/16)", default_3d),
-        ("metre tank at rest (hydrostatic.toml without its ramp, H/20)", metre_at_rest),
+        ("metre tank at rest (hydrostatic.toml, H/20)", metre_at_rest),
         ("metre tank, free decay (free_decay.toml, L/40)", example_scene("free_decay")),
     ];
     println!(

@@ -75,7 +75,7 @@
       <Real min="0" max="10" start="0.01"/>
     </ScalarVariable>
     <!-- 18 --><ScalarVariable name="numerics.artificial_viscosity" valueReference="30" description="what the artificial viscosity damps: 0 the pairs' whole approach (formulation eq. 17), 1 the approach less its linear part, and at walls the normal approach only (eq. 78)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+      <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
     <!-- 19 --><ScalarVariable name="numerics.laminar_operator" valueReference="31" description="how the laminar term discretises nu lap u: 0 Morris et al. (formulation eq. 50; half the dissipation of an irrotational flow), 1 Monaghan &amp; Cleary (eq. 79)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>

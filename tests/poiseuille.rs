@@ -2,6 +2,7 @@
 //! against the series solution of Morris, Fox & Zhu (1997): 2 % at steady state, 5 % during
 //! the transient.
 
+use slosh::scene::LaminarOperator;
 use slosh::studies::scenes::example_scene;
 use slosh::studies::validation::poiseuille;
 
@@ -13,4 +14,19 @@ fn velocity_profile_matches_the_series_solution() {
         let tolerance = if t >= 1.0 - 1e-9 { 0.02 } else { 0.05 };
         assert!(e < tolerance, "t = {t}: error {e}");
     }
+}
+
+/// Eq. 79 tends to nu lap u + 2 nu grad div u (Monaghan 2005), so its longitudinal modes diffuse
+/// at 3 nu and its explicit step is a third of eq. 50's (`LaminarOperator::stiffest_viscosity`,
+/// eq. 60). At eq. 50's step this channel was refused at t = 0.131 s (a density 20 % low). Its
+/// profile misses the series solution's 2 % bar (3.7 % at 20 across, 3.8 % at 40,
+/// docs/validation.md 5), so the test asserts that the run reaches steady state, not its error.
+#[test]
+fn the_monaghan_cleary_operator_runs_the_channel_within_its_step_limit() {
+    let mut scene = example_scene("poiseuille");
+    scene.numerics.laminar_operator = LaminarOperator::MonaghanCleary;
+    let errors = poiseuille(&scene).expect("eq. 79 runs at a third of eq. 50's viscous step");
+    let (end, error) = *errors.last().expect("samples");
+    eprintln!("eq. 79: t = {end:.2} s, max |v - v_Morris| = {:.3} % of u_max", 100.0 * error);
+    assert!((end - scene.output.end_time).abs() < 1e-9, "the run ended at {end} s");
 }

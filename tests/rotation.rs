@@ -11,8 +11,10 @@ use slosh::studies::validation::{forced_vortex, pitch_response, steady_tilt};
 
 /// Validation 1 at 5 and 20 degrees, in the pitched tank at L/20: the surface is level in the world (slope tan theta in tank
 /// axes), the moment about the pivot is the tilted layer's hydrostatic moment (eq. 83) and the
-/// sloshing moment is that less the built layer's (the frozen liquid of eq. 82), each within 2 %, averaged over t = 4-5 s after the 1 s gravity ramp (over t = 2-3 s the ramp's
-/// sloshing has not died out: the slope at 5 degrees reads -2.0 % there, -0.29 % at 4-5 s).
+/// sloshing moment is that less the built layer's (the frozen liquid of eq. 82), each within 2 %,
+/// averaged over the whole first-mode periods from t = 4 s, 3 s after the 1 s gravity ramp:
+/// the ramp's sloshing outlives the run (water damps it by about 4e-5 of critical), and with
+/// eq. 78 the artificial viscosity no longer does, so the mean must not see it.
 #[test]
 fn a_layer_in_a_pitched_tank_is_level_in_the_world() {
     for degrees in [5.0_f64, 20.0] {

@@ -394,7 +394,10 @@ impl Default for Numerics {
             delta: 0.1,
             density_diffusion: DensityDiffusion::Renormalised,
             alpha: 0.01,
-            artificial_viscosity: ArtificialViscosity::Monaghan,
+            // eq. 78: a smooth flow's strain goes undamped (docs/validation.md 6d)
+            artificial_viscosity: ArtificialViscosity::Reconstructed,
+            // eq. 50: eq. 79 dissipates 2 mu e:e at a free surface but does not converge on a
+            // resolved wall shear (Poiseuille, docs/validation.md 5)
             laminar_operator: LaminarOperator::Morris,
             threads: 0,
             max_density_deviation: 0.2,

@@ -294,7 +294,7 @@ pub(super) fn limits<const D: usize>(config: &Config<D>, state: &State<D>) -> Li
     let p = &state.particles;
     let max_speed = p.velocity[..p.n_fluid].par_iter().map(|u| u.norm()).reduce(|| 0.0, f64::max);
     let max_acceleration = state.acceleration.par_iter().map(|a| a.norm()).reduce(|| 0.0, f64::max);
-    let nu = config.laminar_viscosity.then_some(config.nu);
+    let nu = config.laminar_viscosity.then_some(config.laminar_operator.stiffest_viscosity(config.nu));
     Limits::new(&config.factors, config.h, config.eos.c0, max_speed, max_acceleration, nu, config.capillarity)
 }
 

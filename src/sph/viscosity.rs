@@ -29,6 +29,18 @@ pub enum LaminarOperator {
     MonaghanCleary,
 }
 
+impl LaminarOperator {
+    /// The viscosity of the operator's stiffest modes, which bounds an explicit step: eq. 50 is
+    /// nu lap u, while eq. 79 tends to nu lap u + 2 nu grad div u (Monaghan 2005), so its
+    /// longitudinal modes diffuse at 3 nu.
+    pub fn stiffest_viscosity(self, nu: f64) -> f64 {
+        match self {
+            LaminarOperator::Morris => nu,
+            LaminarOperator::MonaghanCleary => 3.0 * nu,
+        }
+    }
+}
+
 /// The seed's regulariser eta^2 = 0.001 h^2 in the denominators of eqs. 16-17.
 pub const REGULARISER: f64 = 1e-3;
 

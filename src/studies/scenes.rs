@@ -44,11 +44,15 @@ pub fn viscous_standing_wave(along: f64, zeta: f64) -> Scene {
 /// 80 % of the length and the pivot at the floor's centre.
 pub fn pitched_tank(along: f64) -> Scene {
     let mut s = example_scene("hydrostatic");
+    // built level and tilted by gravity ramped in over 1 s, so that the sloshing moment is the
+    // tilted layer's against the built one's (the scene itself starts settled)
+    s.fluid.gravity_ramp_time = 1.0;
     s.tank.height = 0.2;
     s.numerics.dx = s.tank.length / along;
     s.tank.reference_point = [0.5 * s.tank.length, 0.0, 0.0];
     s.output.probes = Some((1..=9).map(|k| [0.1 * k as f64 * s.tank.length, 0.5]).collect());
-    s.output.end_time = 5.0;
+    // 21 samples a first-mode period (0.528 s), which `validation::steady_tilt` averages over
+    (s.output.end_time, s.output.interval) = (5.0, 0.025);
     s
 }
 

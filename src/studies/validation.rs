@@ -105,8 +105,8 @@ pub struct SteadyTilt {
 }
 
 /// Pitches the tank of a 2D layer scene by `theta` about y, held from t = 0 (gravity turned into
-/// tank axes, eq. 82), and averages the surface slope and the moment over the outputs from
-/// `settled_from` on; the scene's probes measure the surface.
+/// tank axes, eq. 82), and averages the surface slope and the moment over the whole first-mode
+/// periods of the outputs from `settled_from` on; the scene's probes measure the surface.
 pub fn steady_tilt(scene: &Scene, theta: f64, settled_from: f64) -> Result<SteadyTilt, SolverError> {
     let tilt = TankKinematics { angle: nalgebra::Vector3::new(0.0, theta, 0.0), ..TankKinematics::default() };
     let observer = Observer::new(scene);
@@ -116,10 +116,15 @@ pub fn steady_tilt(scene: &Scene, theta: f64, settled_from: f64) -> Result<Stead
         let slope = analysis::line_fit(&xs, &d.probes).1;
         (d.time, [slope, d.instant.moment.y, d.instant.sloshing_moment.y], d.fluid_mass)
     })?;
-    let settled: Vec<_> = samples.iter().filter(|s| s.0 >= settled_from - 1e-9).collect();
-    let mean = |k: usize| settled.iter().map(|s| s.1[k]).sum::<f64>() / settled.len() as f64;
     let (l, mass, g) = (scene.tank.length, samples[0].2, vertical_gravity(scene));
     let depth = mass / (scene.fluid.density * l * scene.tank.width);
+    // The ramp's sloshing outlives the run (the liquid's own damping is a few 1e-5 of critical):
+    // the mean over whole first-mode periods leaves that mode out.
+    let period = 2.0 * std::f64::consts::PI / reference::sloshing_frequency(1, l, depth, g, 0.0);
+    let periods = ((samples.last().map_or(0.0, |s| s.0) - settled_from) / period + 1e-9).floor().max(1.0);
+    let window = settled_from - 1e-9..settled_from + periods * period - 1e-9;
+    let settled: Vec<_> = samples.iter().filter(|s| window.contains(&s.0)).collect();
+    let mean = |k: usize| settled.iter().map(|s| s.1[k]).sum::<f64>() / settled.len() as f64;
     let [p_x, _, p_z] = scene.tank.reference_point;
     let expected_moment = reference::tilted_layer_moment(mass, g, l, depth, theta, [p_x, p_z]);
     let as_built = mass * g * ((0.5 * depth - p_z) * theta.sin() + (0.5 * l - p_x) * theta.cos());
