@@ -30,13 +30,15 @@ pub fn dam_break_2d() -> Scene {
 }
 
 /// The forced-surge tank of examples/scenes/forced_surge.toml in 3D, 0.1 m wide, about 100k
-/// particles with the walls.
+/// particles with the walls, timed from the lattice as built: settling it (eq. 80, a first-mode
+/// period, about 5,600 steps) would take the benchmark a quarter of an hour per thread count.
 pub fn sloshing_tank_3d() -> Scene {
     let mut s = forced_surge_2d();
     s.dimension = 3;
     s.tank.width = 0.1;
     s.numerics.dx = 0.0036;
     s.numerics.h_over_dx = 1.5;
+    s.numerics.settle = Switch::Off;
     s
 }
 
