@@ -46,6 +46,12 @@ struct Options {
     /// The density diffusion's delta in every case (eq. 19; the scenes' 0.1 when absent).
     #[arg(long)]
     delta: Option<f64>,
+    /// The initial tilt's amplitude, a fraction of the tank length.
+    #[arg(long, default_value_t = 0.02)]
+    amplitude: f64,
+    /// Run only the cases numbered so, counted from 1 in the table's order (every case when absent).
+    #[arg(long, value_delimiter = ',')]
+    only: Vec<usize>,
 }
 
 #[derive(Clone, Copy, PartialEq, clap::ValueEnum)]
@@ -91,7 +97,7 @@ fn cases(options: &Options) -> Vec<Case> {
     let free_decay = |mut s: Scene| {
         s.numerics.dx = s.tank.length / along;
         with_numerics(&mut s, options);
-        s.motion = Motion::FreeDecay { amplitude: 0.02 * s.tank.length };
+        s.motion = Motion::FreeDecay { amplitude: options.amplitude * s.tank.length };
         let omega = first_mode(&s);
         s.output.end_time = periods * 2.0 * std::f64::consts::PI / omega;
         s.output.interval = s.output.end_time / (40.0 * periods);
@@ -142,7 +148,10 @@ fn main() {
         "| case | dx | zeta fitted | zeta of the dissipation | artificial viscosity | laminar viscosity | density diffusion | pressure + compression | wall model | side walls | surface tension | residual | steps |"
     );
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
-    for case in cases(&options) {
+    for (number, case) in cases(&options).into_iter().enumerate() {
+        if !options.only.is_empty() && !options.only.contains(&(number + 1)) {
+            continue;
+        }
         let scene = &case.scene;
         let observer = Observer::new(scene);
         let rows = sample::<2, _>(scene, |s| {

@@ -149,5 +149,12 @@ fn csf(scene: &Scene, model: SurfaceTensionModel) -> Option<Csf> {
         _ => return None,
     };
     let (dx, threshold) = (scene.numerics.dx, st.surface_threshold);
-    Some(Csf { form, sigma: st.sigma, threshold, contact_angle: ContactAngle::new(st.contact_angle, dx) })
+    Some(Csf {
+        form,
+        sigma: st.sigma,
+        threshold,
+        contact_angle: ContactAngle::new(st.contact_angle, dx),
+        // eq. 88: a 90 deg contact angle makes a plane wall the liquid's mirror
+        mirror_walls: form == Form::ContactAngle && st.contact_angle == 90.0,
+    })
 }

@@ -22,6 +22,7 @@ use crate::solver::state::{Loads, State};
 use crate::sph::boundary::{WallState, WallSums};
 use crate::sph::continuity;
 use crate::sph::eos::Tait;
+use crate::sph::mirror::Mirrors;
 use crate::sph::momentum;
 use crate::sph::neighbours::CellGrid;
 use crate::sph::renormalisation::{self, Renormalised};
@@ -413,8 +414,9 @@ fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &m
             }
         };
         // The CSF's first gather reads the walls too: one scan serves both.
-        if csf.is_some() {
+        if let Some(csf) = csf {
             grid.for_each_neighbour(&p.position, &p.position[i], visit);
+            normal_sums.add_images(csf, &csf_neighbourhood(config, p, grid), i);
         } else {
             grid.for_each_fluid_neighbour(&p.position, &p.position[i], visit);
         }
@@ -492,6 +494,11 @@ fn csf_neighbourhood<'a, const D: usize>(
         mass: &p.mass,
         density: &p.density,
         n_fluid: p.n_fluid,
+        mirrors: config.walls.then_some(Mirrors {
+            extent: config.tank_extent,
+            walled: std::array::from_fn(|axis| !(axis == 0 && config.periodic_x.is_some())),
+            reach: config.kernel.support(),
+        }),
     }
 }
 
@@ -699,5 +706,28 @@ mod tests {
                 "particle {i}"
             );
         }
+    }
+
+    /// Eq. 88: a liquid meeting a wall at 90 deg is symmetric about it, so on the level lattice
+    /// as built the raw normal (eq. 25) of the surface particle at the wall points straight up,
+    /// as everywhere along the surface. The wall particles above the surface, which eq. 25 takes
+    /// as liquid at other angles, tilt it away from the wall.
+    #[test]
+    fn at_90_degrees_the_walls_mirror_the_liquid_and_leave_the_contact_line_normal_level() {
+        let tilt = |contact_angle: f64| {
+            let mut scene = Scene::default();
+            (scene.numerics.settle, scene.surface_tension.contact_angle) = (crate::scene::Switch::Off, contact_angle);
+            let solver = Solver::<2>::new(&scene, TankKinematics::default()).unwrap();
+            let p = &solver.state.particles;
+            let corner = p
+                .fluid()
+                .filter(|&i| p.position[i][0] < 0.5 * solver.config.dx + 1e-12)
+                .max_by(|&a, &b| p.position[a][1].total_cmp(&p.position[b][1]))
+                .unwrap();
+            let n = solver.scratch.csf.normals[corner].normal;
+            n[0] / n.norm()
+        };
+        assert!(tilt(90.0).abs() < 1e-12, "{}", tilt(90.0));
+        assert!(tilt(89.0) > 0.05, "{}", tilt(89.0));
     }
 }

@@ -9,6 +9,7 @@ pub mod continuity;
 pub mod eos;
 pub mod kernel;
 pub mod linalg;
+pub mod mirror;
 pub mod momentum;
 pub mod neighbours;
 pub mod newmark;

@@ -24,7 +24,12 @@
 //! surface layers pack closer.) The force keeps eq. 36's direction, the smoothed normal.
 //!
 //! Walls are liquid to eq. 25 too: a free surface meeting a wall has then no spurious normal
-//! component into it, and the contact angle (eqs. 27-32) turns the normal from there. Within
+//! component into it, and the contact angle (eqs. 27-32) turns the normal from there. At a
+//! 90 deg contact angle the liquid's images across the walls take the wall particles' place
+//! in eq. 25 and the colour gradient, and join the sums of eqs. 26 and 33 (eq. 88, `mirror.rs`):
+//! the wall particles above a contact line count as liquid, which tilts the normals there away
+//! from the wall, where a liquid meeting a wall at 90 deg is symmetric about it. The surface
+//! delta's shares stay the liquid's (`Smoothed::reach`). Within
 //! the blending distance of eq. 31 the force loses its component along the wall normal, by the
 //! weight alpha+: the wall carries that load, and pressing the contact line into a free-slip
 //! wall only squeezes the liquid out along it (a film that spreads the droplet).
@@ -32,6 +37,7 @@
 use crate::sph::contact_angle::{self, ContactAngle};
 use crate::sph::kernel::WendlandC2;
 use crate::sph::linalg;
+use crate::sph::mirror::{Image, Mirrors};
 use crate::sph::neighbours::CellGrid;
 use crate::sph::renormalisation::SINGULAR_DETERMINANT;
 use nalgebra::{SMatrix, SVector};
@@ -51,6 +57,9 @@ pub struct Csf {
     pub sigma: f64,
     pub threshold: f64,
     pub contact_angle: ContactAngle,
+    /// The normals, the colour gradient and the curvature take the liquid's images across the
+    /// walls in place of the wall particles (eq. 88): at a 90 deg contact angle.
+    pub mirror_walls: bool,
 }
 
 impl Csf {
@@ -78,8 +87,8 @@ pub struct Normals<const D: usize> {
 pub struct Smoothed<const D: usize> {
     /// lambda_i <= threshold: the particle enters the sums of eq. 33 and carries the force.
     pub surface: bool,
-    /// sum_j W_ij V_j over the surface neighbours j: how the particle's share of the surface
-    /// delta is split among them.
+    /// sum_j W_ij V_j over the surface neighbours j (not their images across the walls): how
+    /// the particle's share of the surface delta is split among them.
     pub reach: f64,
     /// Unit normal the force follows: eq. 26's direction (eq. 25's in the divergence form).
     pub direction: SVector<f64, D>,
@@ -141,12 +150,30 @@ pub struct Neighbourhood<'a, const D: usize> {
     pub mass: &'a [f64],
     pub density: &'a [f64],
     pub n_fluid: usize,
+    /// The tank's walls as mirrors; None without walls.
+    pub mirrors: Option<Mirrors<D>>,
 }
 
 impl<const D: usize> Neighbourhood<'_, D> {
     /// V_j = m_j / rho_j.
     fn volume(&self, j: usize) -> f64 {
         self.mass[j] / self.density[j]
+    }
+
+    /// Calls `visit(j, x_ij, r, image)` for the images of the liquid particles j within reach of
+    /// particle i, x_ij from i to j's image (eq. 88), when the CSF mirrors the walls.
+    fn for_each_image_neighbour(
+        &self,
+        csf: &Csf,
+        i: usize,
+        mut visit: impl FnMut(usize, SVector<f64, D>, f64, &Image<D>),
+    ) {
+        let Some(mirrors) = self.mirrors.filter(|_| csf.mirror_walls) else { return };
+        mirrors.for_each_image(&self.positions[i], |image| {
+            self.grid.for_each_fluid_neighbour(self.positions, &image.point, |j, x, r| {
+                visit(j, image.reflect(&x), r, &image)
+            });
+        });
     }
 }
 
@@ -170,11 +197,26 @@ impl<const D: usize> NormalSums<D> {
     #[inline]
     pub fn add(&mut self, csf: &Csf, x_ij: &SVector<f64, D>, r: f64, gradient_factor: f64, v_j: f64, wall: bool) {
         let grad_v = x_ij * (gradient_factor * v_j);
-        self.b -= x_ij * grad_v.transpose();
-        self.colour_gradient -= grad_v;
         if wall && csf.form == Form::ContactAngle {
             self.wall.add(&grad_v, r);
         }
+        if !(wall && csf.mirror_walls) {
+            self.add_gradient(x_ij, &grad_v);
+        }
+    }
+
+    #[inline]
+    fn add_gradient(&mut self, x_ij: &SVector<f64, D>, grad_v: &SVector<f64, D>) {
+        self.b -= x_ij * grad_v.transpose();
+        self.colour_gradient -= grad_v;
+    }
+
+    /// Adds particle i's liquid images across the walls in their place (eq. 88), when the
+    /// CSF mirrors the walls.
+    pub fn add_images(&mut self, csf: &Csf, nb: &Neighbourhood<D>, i: usize) {
+        nb.for_each_image_neighbour(csf, i, |j, x_ij, r, _| {
+            self.add_gradient(&x_ij, &(x_ij * (nb.kernel.gradient_factor(r) * nb.volume(j))))
+        });
     }
 
     /// Eq. 25 and the surface test from the sums.
@@ -200,6 +242,7 @@ pub fn normals<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, i: usize) -> No
             sums.add(csf, &x_ij, r, nb.kernel.gradient_factor(r), nb.volume(j), j >= nb.n_fluid);
         }
     });
+    sums.add_images(csf, nb, i);
     sums.finish()
 }
 
@@ -229,7 +272,13 @@ pub fn smoothed<const D: usize>(
     surface_cells: &[bool],
     i: usize,
 ) -> Smoothed<D> {
-    if !nb.grid.any_marked_in_reach(&nb.positions[i], surface_cells) {
+    let mut surface_in_reach = nb.grid.any_marked_in_reach(&nb.positions[i], surface_cells);
+    if let Some(mirrors) = nb.mirrors.filter(|_| csf.mirror_walls) {
+        mirrors.for_each_image(&nb.positions[i], |image| {
+            surface_in_reach |= nb.grid.any_marked_in_reach(&image.point, surface_cells)
+        });
+    }
+    if !surface_in_reach {
         return Smoothed::default();
     }
     let is_surface = |j: usize| csf.is_surface(&normals[j]);
@@ -238,6 +287,15 @@ pub fn smoothed<const D: usize>(
         if is_surface(j) {
             let w = nb.kernel.value(r) * nb.volume(j);
             sum += normals[j].normal * w;
+            weight += w;
+        }
+    });
+    // the surface delta's share (`reach`) is the liquid's alone; the normal takes the images too
+    let reach = weight;
+    nb.for_each_image_neighbour(csf, i, |j, _, r, image| {
+        if is_surface(j) {
+            let w = nb.kernel.value(r) * nb.volume(j);
+            sum += image.reflect(&normals[j].normal) * w;
             weight += w;
         }
     });
@@ -254,7 +312,7 @@ pub fn smoothed<const D: usize>(
         Form::Divergence => direction,
         Form::ContactAngle => csf.contact_angle.prescribe(&direction, &normals[i].wall, nb.kernel.h()),
     };
-    Smoothed { surface: is_surface(i), reach: weight, direction, curvature_normal }
+    Smoothed { surface: is_surface(i), reach, direction, curvature_normal }
 }
 
 /// Third gather: eqs. 33-34 over the surface neighbours of a surface particle, its share of
@@ -284,6 +342,15 @@ pub fn csf_acceleration<const D: usize>(
         }
         if s_j.reach > 0.0 {
             delta += normals[j].colour_gradient * (2.0 * w / s_j.reach);
+        }
+    });
+    nb.for_each_image_neighbour(csf, i, |j, x_ij, r, image| {
+        let s_j = &smoothed[j];
+        if s_j.surface {
+            // eqs. 33-34 over the images of the surface (eq. 88)
+            let n_j = image.reflect(&s_j.curvature_normal);
+            kappa += nb.volume(j) * (n_j - s_i.curvature_normal).dot(&(x_ij * nb.kernel.gradient_factor(r)));
+            shepard += nb.volume(j) * nb.kernel.value(r);
         }
     });
     // eq. 36 / eq. 40: a_i = -(sigma / rho_i) kappa*_i n_i delta_s, kappa* = kappa / L (the sign

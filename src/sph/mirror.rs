@@ -1,0 +1,94 @@
+//! The tank's plane walls as mirrors (docs/formulation.md eq. 88): the image of a point across
+//! each wall within reach, and across two or three at once in a corner. A liquid at a 90 deg
+//! contact angle on a free-slip wall is symmetric about it, so the CSF's normals and curvature
+//! near a wall (eqs. 25, 26, 33) sum over the images of the liquid as well as the liquid itself.
+
+use nalgebra::SVector;
+
+/// The walls of the box [0, extent] on the axes that have them.
+#[derive(Clone, Copy, Debug)]
+pub struct Mirrors<const D: usize> {
+    pub extent: SVector<f64, D>,
+    /// Whether the axis has walls (a periodic axis has none).
+    pub walled: [bool; D],
+    /// Images farther than this from the point are not made: the kernel support.
+    pub reach: f64,
+}
+
+/// One image: the point reflected, and the signs that reflect a vector the same way.
+#[derive(Clone, Copy, Debug)]
+pub struct Image<const D: usize> {
+    pub point: SVector<f64, D>,
+    pub flip: SVector<f64, D>,
+}
+
+impl<const D: usize> Image<D> {
+    /// A vector of the liquid as its image sees it.
+    #[inline]
+    pub fn reflect(&self, v: &SVector<f64, D>) -> SVector<f64, D> {
+        v.component_mul(&self.flip)
+    }
+}
+
+impl<const D: usize> Mirrors<D> {
+    /// Calls `visit` for each image of x within reach: every non-empty set of the walls nearer
+    /// than `reach`, at most one per axis.
+    pub fn for_each_image(&self, x: &SVector<f64, D>, mut visit: impl FnMut(Image<D>)) {
+        let mut reflected = [None; D];
+        for (axis, slot) in reflected.iter_mut().enumerate() {
+            if !self.walled[axis] {
+                continue;
+            }
+            if x[axis] < self.reach {
+                *slot = Some(-x[axis]);
+            } else if self.extent[axis] - x[axis] < self.reach {
+                *slot = Some(2.0 * self.extent[axis] - x[axis]);
+            }
+        }
+        for set in 1..(1usize << D) {
+            let mut image = Image { point: *x, flip: SVector::repeat(1.0) };
+            let mut whole = true;
+            for (axis, coordinate) in reflected.iter().enumerate() {
+                if set & (1 << axis) == 0 {
+                    continue;
+                }
+                match coordinate {
+                    Some(c) => {
+                        image.point[axis] = *c;
+                        image.flip[axis] = -1.0;
+                    }
+                    None => whole = false,
+                }
+            }
+            if whole {
+                visit(image);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn images(x: [f64; 2]) -> Vec<Image<2>> {
+        let mirrors = Mirrors { extent: SVector::from([10.0, 5.0]), walled: [true, true], reach: 2.0 };
+        let mut out = Vec::new();
+        mirrors.for_each_image(&SVector::from(x), |image| out.push(image));
+        out
+    }
+
+    #[test]
+    fn a_point_within_reach_of_one_wall_has_one_image_and_of_a_corner_three() {
+        assert!(images([5.0, 2.5]).is_empty());
+        let one = images([9.5, 2.5]);
+        assert_eq!(one.len(), 1);
+        assert_eq!(one[0].point, SVector::from([10.5, 2.5]));
+        assert_eq!(one[0].reflect(&SVector::from([1.0, 2.0])), SVector::from([-1.0, 2.0]));
+        let corner: Vec<_> = images([0.25, 0.5]).iter().map(|i| i.point).collect();
+        assert_eq!(
+            corner,
+            vec![SVector::from([-0.25, 0.5]), SVector::from([0.25, -0.5]), SVector::from([-0.25, -0.5])]
+        );
+    }
+}
