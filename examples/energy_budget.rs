@@ -4,6 +4,7 @@
 //! docs/validation.md (energy budget):
 //!
 //!     cargo run --release --example energy_budget [-- --along 40]
+//!     cargo run --release --example energy_budget -- --along 40 --only 3,5 [--amplitude 0.01]
 //!     cargo run --release --example energy_budget -- --along 25 --artificial-viscosity reconstructed --laminar-operator monaghan-cleary
 //!     cargo run --release --example energy_budget -- --along 25 --artificial-viscosity reconstructed --laminar-operator monaghan-cleary --surface-tension none [--delta 0.03]
 //!
@@ -30,8 +31,8 @@ struct Options {
     /// First-mode periods to run.
     #[arg(long, default_value_t = 10.0)]
     periods: f64,
-    /// The artificial viscosity's form in every case: eq. 17 or eq. 78.
-    #[arg(long, value_enum, default_value_t = Form::Monaghan)]
+    /// The artificial viscosity's form in every case: eq. 17 or eq. 78 (the scenes' default).
+    #[arg(long, value_enum, default_value_t = Form::Reconstructed)]
     artificial_viscosity: Form,
     /// The laminar term's operator in every case: eq. 50 or eq. 79.
     #[arg(long, value_enum, default_value_t = Operator::Morris)]

@@ -3,6 +3,7 @@
 //! velocity scale U the one the Mach rule sets the sound speed on.
 
 use super::Scene;
+use crate::sph::viscosity::ArtificialViscosity;
 use std::f64::consts::PI;
 
 /// Above this Bond number rho g L^2 / sigma, surface tension moves the first sloshing frequency
@@ -132,8 +133,9 @@ impl Groups {
         self.viscous_damping_ratio >= NEGLIGIBLE_DAMPING_RATIO
     }
 
-    /// The groups and the verdict on each term, one line each, for the run's log.
-    pub fn report(&self, viscosity: f64) -> Vec<String> {
+    /// The groups and the verdict on each term, one line each, for the run's log, with the
+    /// artificial viscosity's `form`.
+    pub fn report(&self, viscosity: f64, form: ArtificialViscosity) -> Vec<String> {
         let verdict = |matters: bool| if matters { "matters" } else { "negligible" };
         vec![
             format!(
@@ -154,13 +156,24 @@ impl Groups {
                 100.0 * self.viscous_damping_ratio,
                 100.0 * NEGLIGIBLE_DAMPING_RATIO
             ),
-            format!(
-                "artificial viscosity amounts to nu = {:.3e} m^2/s, {:.2} times the liquid's",
-                self.artificial_viscosity_equivalent,
-                self.artificial_viscosity_equivalent / viscosity
-            ),
+            self.artificial_viscosity_report(viscosity, form),
             format!("density error of the weakly compressible liquid about Mach^2 = {:.2e}", self.mach * self.mach),
         ]
+    }
+
+    fn artificial_viscosity_report(&self, viscosity: f64, form: ArtificialViscosity) -> String {
+        let equivalent = format!(
+            "nu = {:.3e} m^2/s, {:.2} times the liquid's",
+            self.artificial_viscosity_equivalent,
+            self.artificial_viscosity_equivalent / viscosity
+        );
+        match form {
+            _ if self.artificial_viscosity_equivalent == 0.0 => "no artificial viscosity".into(),
+            ArtificialViscosity::Monaghan => format!("artificial viscosity (eq. 17) amounts to {equivalent}"),
+            ArtificialViscosity::Reconstructed => format!(
+                "artificial viscosity (eq. 78) damps only what is not smooth: on a compression, an impact or the lattice's noise it amounts to {equivalent}, on a smooth incompressible flow to none"
+            ),
+        }
     }
 }
 

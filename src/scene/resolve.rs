@@ -182,7 +182,7 @@ impl Scene {
     pub fn report(&self) -> Vec<String> {
         let resolved = self.resolve();
         let mut lines = vec![self.resolution_report()];
-        lines.extend(resolved.groups.report(self.fluid.viscosity));
+        lines.extend(resolved.groups.report(self.fluid.viscosity, self.numerics.artificial_viscosity));
         if self.sloshes() {
             lines.push(resolved.damping_report(self));
         }
