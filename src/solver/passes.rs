@@ -392,6 +392,7 @@ fn extrapolate_walls<const D: usize>(
 fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &mut Scratch<D>) {
     let (kernel, grid, neighbours) = (config.kernel, &scratch.grid, scratch.neighbours.as_slice());
     let (velocity, csf, nf) = (config.reconstructed_viscosity, config.csf.as_ref(), p.n_fluid);
+    let csf_nb = csf_neighbourhood(config, p, grid);
     let gather = |i: usize| {
         let (rho_i, u_i) = (neighbours[i].density, neighbours[i].velocity);
         let mut sums = renormalisation::Sums::default();
@@ -414,9 +415,9 @@ fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &m
             }
         };
         // The CSF's first gather reads the walls too: one scan serves both.
-        if let Some(csf) = csf {
+        if csf.is_some() {
             grid.for_each_neighbour(&p.position, &p.position[i], visit);
-            normal_sums.add_images(csf, &csf_neighbourhood(config, p, grid), i);
+            normal_sums.add_images(&csf_nb, i);
         } else {
             grid.for_each_fluid_neighbour(&p.position, &p.position[i], visit);
         }
@@ -494,7 +495,7 @@ fn csf_neighbourhood<'a, const D: usize>(
         mass: &p.mass,
         density: &p.density,
         n_fluid: p.n_fluid,
-        mirrors: config.walls.then_some(Mirrors {
+        mirrors: (config.walls && config.csf.is_some_and(|csf| csf.mirror_walls)).then_some(Mirrors {
             extent: config.tank_extent,
             walled: std::array::from_fn(|axis| !(axis == 0 && config.periodic_x.is_some())),
             reach: config.kernel.support(),

@@ -150,7 +150,8 @@ pub struct Neighbourhood<'a, const D: usize> {
     pub mass: &'a [f64],
     pub density: &'a [f64],
     pub n_fluid: usize,
-    /// The tank's walls as mirrors; None without walls.
+    /// The tank's walls as mirrors (eq. 88); None without walls or when the CSF does not
+    /// mirror them.
     pub mirrors: Option<Mirrors<D>>,
 }
 
@@ -161,14 +162,9 @@ impl<const D: usize> Neighbourhood<'_, D> {
     }
 
     /// Calls `visit(j, x_ij, r, image)` for the images of the liquid particles j within reach of
-    /// particle i, x_ij from i to j's image (eq. 88), when the CSF mirrors the walls.
-    fn for_each_image_neighbour(
-        &self,
-        csf: &Csf,
-        i: usize,
-        mut visit: impl FnMut(usize, SVector<f64, D>, f64, &Image<D>),
-    ) {
-        let Some(mirrors) = self.mirrors.filter(|_| csf.mirror_walls) else { return };
+    /// particle i, x_ij from i to j's image (eq. 88), when the walls are mirrors.
+    fn for_each_image_neighbour(&self, i: usize, mut visit: impl FnMut(usize, SVector<f64, D>, f64, &Image<D>)) {
+        let Some(mirrors) = self.mirrors else { return };
         mirrors.for_each_image(&self.positions[i], |image| {
             self.grid.for_each_fluid_neighbour(self.positions, &image.point, |j, x, r| {
                 visit(j, image.reflect(&x), r, &image)
@@ -212,9 +208,9 @@ impl<const D: usize> NormalSums<D> {
     }
 
     /// Adds particle i's liquid images across the walls in their place (eq. 88), when the
-    /// CSF mirrors the walls.
-    pub fn add_images(&mut self, csf: &Csf, nb: &Neighbourhood<D>, i: usize) {
-        nb.for_each_image_neighbour(csf, i, |j, x_ij, r, _| {
+    /// walls are mirrors.
+    pub fn add_images(&mut self, nb: &Neighbourhood<D>, i: usize) {
+        nb.for_each_image_neighbour(i, |j, x_ij, r, _| {
             self.add_gradient(&x_ij, &(x_ij * (nb.kernel.gradient_factor(r) * nb.volume(j))))
         });
     }
@@ -242,7 +238,7 @@ pub fn normals<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, i: usize) -> No
             sums.add(csf, &x_ij, r, nb.kernel.gradient_factor(r), nb.volume(j), j >= nb.n_fluid);
         }
     });
-    sums.add_images(csf, nb, i);
+    sums.add_images(nb, i);
     sums.finish()
 }
 
@@ -273,7 +269,7 @@ pub fn smoothed<const D: usize>(
     i: usize,
 ) -> Smoothed<D> {
     let mut surface_in_reach = nb.grid.any_marked_in_reach(&nb.positions[i], surface_cells);
-    if let Some(mirrors) = nb.mirrors.filter(|_| csf.mirror_walls) {
+    if let Some(mirrors) = nb.mirrors {
         mirrors.for_each_image(&nb.positions[i], |image| {
             surface_in_reach |= nb.grid.any_marked_in_reach(&image.point, surface_cells)
         });
@@ -292,7 +288,7 @@ pub fn smoothed<const D: usize>(
     });
     // the surface delta's share (`reach`) is the liquid's alone; the normal takes the images too
     let reach = weight;
-    nb.for_each_image_neighbour(csf, i, |j, _, r, image| {
+    nb.for_each_image_neighbour(i, |j, _, r, image| {
         if is_surface(j) {
             let w = nb.kernel.value(r) * nb.volume(j);
             sum += image.reflect(&normals[j].normal) * w;
@@ -330,27 +326,27 @@ pub fn csf_acceleration<const D: usize>(
         return SVector::zeros();
     }
     let (mut kappa, mut shepard, mut delta) = (0.0, 0.0, SVector::<f64, D>::zeros());
+    // eq. 33: kappa_i = sum_j V_j (n^_j - n^_i) . grad W_ij; eq. 34: L_i = sum_j V_j W_ij
+    let curvature_terms = |j: usize, x_ij: &SVector<f64, D>, r: f64, n_j: &SVector<f64, D>| {
+        let v_j = nb.volume(j);
+        (v_j * (n_j - s_i.curvature_normal).dot(&(x_ij * nb.kernel.gradient_factor(r))), v_j * nb.kernel.value(r))
+    };
     nb.grid.for_each_fluid_neighbour(nb.positions, &nb.positions[i], |j, x_ij, r| {
         let s_j = &smoothed[j];
-        let w = nb.volume(j) * nb.kernel.value(r);
         if s_j.surface {
-            // eq. 33: kappa_i = sum_j V_j (n^_j - n^_i) . grad W_ij
-            kappa += nb.volume(j)
-                * (s_j.curvature_normal - s_i.curvature_normal).dot(&(x_ij * nb.kernel.gradient_factor(r)));
-            // eq. 34: L_i = sum_j V_j W_ij
-            shepard += w;
+            let (k, w) = curvature_terms(j, &x_ij, r, &s_j.curvature_normal);
+            (kappa, shepard) = (kappa + k, shepard + w);
         }
         if s_j.reach > 0.0 {
-            delta += normals[j].colour_gradient * (2.0 * w / s_j.reach);
+            delta += normals[j].colour_gradient * (2.0 * nb.volume(j) * nb.kernel.value(r) / s_j.reach);
         }
     });
-    nb.for_each_image_neighbour(csf, i, |j, x_ij, r, image| {
+    // and over the images of the surface (eq. 88)
+    nb.for_each_image_neighbour(i, |j, x_ij, r, image| {
         let s_j = &smoothed[j];
         if s_j.surface {
-            // eqs. 33-34 over the images of the surface (eq. 88)
-            let n_j = image.reflect(&s_j.curvature_normal);
-            kappa += nb.volume(j) * (n_j - s_i.curvature_normal).dot(&(x_ij * nb.kernel.gradient_factor(r)));
-            shepard += nb.volume(j) * nb.kernel.value(r);
+            let (k, w) = curvature_terms(j, &x_ij, r, &image.reflect(&s_j.curvature_normal));
+            (kappa, shepard) = (kappa + k, shepard + w);
         }
     });
     // eq. 36 / eq. 40: a_i = -(sigma / rho_i) kappa*_i n_i delta_s, kappa* = kappa / L (the sign
