@@ -29,8 +29,8 @@ enum Command {
         end_time: Option<f64>,
     },
     /// Time the solver on a 2D dam break (about 20k particles), the FMU's default tank (800
-    /// liquid particles) and a 3D tank (about 100k) and print a markdown table of particle-steps
-    /// and neighbour interactions per second.
+    /// liquid particles), the dam break at 1.5k particles and a 3D tank (about 100k) and print a
+    /// markdown table of particle-steps and neighbour interactions per second.
     Bench {
         /// Thread counts to measure.
         #[arg(long, value_delimiter = ',', default_values_t = [1, 2])]

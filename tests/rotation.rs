@@ -93,7 +93,7 @@ fn layer(seconds: f64) -> Scene {
 }
 
 /// Runs `scene` to its end time under `kinematics`; the force and sloshing force on the tank.
-fn loads(scene: &Scene, kinematics: &dyn Fn(f64) -> TankKinematics) -> (Vector3<f64>, Vector3<f64>) {
+fn loads(scene: &Scene, kinematics: &(dyn Fn(f64) -> TankKinematics + Sync)) -> (Vector3<f64>, Vector3<f64>) {
     let mut sim = Simulation::new(scene, kinematics(0.0)).unwrap();
     sim.advance_to(scene.output.end_time, kinematics).unwrap();
     let d = sim.diagnostics();

@@ -29,6 +29,13 @@ pub fn dam_break_2d() -> Scene {
     s
 }
 
+/// The dam break at 27 x 54 = 1,458 liquid particles, the FMU's tank's count with its walls.
+fn small_dam_break_2d() -> Scene {
+    let mut s = dam_break_2d();
+    s.numerics.dx = s.fill.column_length.expect("a column") / 27.0;
+    s
+}
+
 /// The forced-surge tank of examples/scenes/forced_surge.toml in 3D, 0.1 m wide, about 100k
 /// particles with the walls, timed from the lattice as built: settling it (eq. 80, a first-mode
 /// period, about 5,600 steps) would take the benchmark a quarter of an hour per thread count.
@@ -68,8 +75,11 @@ pub struct Selection {
 pub fn cases(selection: &Selection) -> Vec<Case> {
     let mut cases = vec![
         Case { name: "2D dam break".into(), scene: dam_break_2d() },
-        // The FMU's regime (issue 15, target 3): its default scene, 800 liquid particles.
+        // The FMU's regime (issue 15, target 3): its default scene, 800 liquid particles, and
+        // the dam break at about as many, whose rate per particle-step against the full dam
+        // break's is the cost of running small, the physics being the same.
         Case { name: "2D default tank (the FMU's)".into(), scene: Scene::default() },
+        Case { name: "2D dam break, 1.5k particles".into(), scene: small_dam_break_2d() },
     ];
     if selection.terms {
         cases.extend(without_each_term(&dam_break_2d()));

@@ -104,7 +104,11 @@ impl Simulation {
         })
     }
 
-    pub fn advance_to(&mut self, t_end: f64, kinematics: &dyn Fn(f64) -> TankKinematics) -> Result<(), SolverError> {
+    pub fn advance_to(
+        &mut self,
+        t_end: f64,
+        kinematics: &(dyn Fn(f64) -> TankKinematics + Sync),
+    ) -> Result<(), SolverError> {
         with_solver!(mut self, s => s.advance_to(t_end, kinematics))
     }
 

@@ -32,6 +32,7 @@ use particles::Particles;
 use passes::{Scratch, bytes, cell_grid, correct, drift, evaluate, limits};
 use rayon::prelude::*;
 use state::{Frozen, Impulse, Loads, State};
+use std::sync::Arc;
 use worker_pool::WorkerPool;
 
 #[derive(Debug, thiserror::Error)]
@@ -53,7 +54,9 @@ pub struct Solver<const D: usize> {
     state: State<D>,
     trial: State<D>,
     scratch: Scratch<D>,
-    pool: WorkerPool,
+    /// Shared with the advance that runs on it (`advance_to`), which borrows the rest of the
+    /// solver mutably.
+    pool: Arc<WorkerPool>,
     /// Steps the settled start took before t = 0 (eq. 80).
     settling_steps: u64,
 }
@@ -79,7 +82,7 @@ impl<const D: usize> Solver<D> {
         let slopes =
             if config.settle.is_some() { settling::built_slopes::<D>(scene, &config, &kinematics) } else { [0.0; 2] };
         let particles = geometry::build::<D>(scene, &config.eos, slopes);
-        let pool = WorkerPool::new(scene.numerics.threads).map_err(|e| SolverError::Threads(e.to_string()))?;
+        let pool = Arc::new(WorkerPool::new(scene.numerics.threads).map_err(|e| SolverError::Threads(e.to_string()))?);
         let nf = particles.n_fluid;
         let scratch = Scratch::new(&config, &particles);
         let state = State {
@@ -121,10 +124,10 @@ impl<const D: usize> Solver<D> {
         pool.install(|| {
             scratch.velocities.clone_from(&state.particles.velocity);
             state.budget.power = evaluate(config, state, scratch, &kinematics, 0.0);
+            state.limits = limits(config, state);
         });
         state.budget.initial_energy = liquid_energy(config, state);
         state.diffusion_previous.clone_from(&state.diffusion);
-        state.limits = pool.install(|| limits(config, state));
         self.trial = self.state.clone();
     }
 
@@ -207,18 +210,28 @@ impl<const D: usize> Solver<D> {
     /// Sub-cycles to exactly `t_end`, with the tank motion given as a function of time; the
     /// mean loads average over this advance from its first step on. On an unstable step the
     /// state before that step is kept and the error says why.
-    pub fn advance_to(&mut self, t_end: f64, kinematics: &dyn Fn(f64) -> TankKinematics) -> Result<(), SolverError> {
-        let window = self.state.time;
-        while self.state.time < t_end {
-            let (stable, limit) = self.stable_dt();
-            let (dt, lands) = timestep::landing_step(self.state.time, t_end, stable);
-            let t_new = if lands { t_end } else { self.state.time + dt };
-            let motion = kinematics(t_new);
-            self.check_kinematics(&motion)?;
-            self.step(dt, t_new, &motion, window)?;
-            self.state.last_limit = if dt < stable { Limit::Landing } else { limit };
-        }
-        Ok(())
+    pub fn advance_to(
+        &mut self,
+        t_end: f64,
+        kinematics: &(dyn Fn(f64) -> TankKinematics + Sync),
+    ) -> Result<(), SolverError> {
+        // The whole advance runs on the pool's thread: handing each step (or each pass) over
+        // from the caller's thread and back costs two futex wake-ups, a few per cent of a step
+        // of the FMU's small tank.
+        let pool = Arc::clone(&self.pool);
+        pool.install(|| {
+            let window = self.state.time;
+            while self.state.time < t_end {
+                let (stable, limit) = self.stable_dt();
+                let (dt, lands) = timestep::landing_step(self.state.time, t_end, stable);
+                let t_new = if lands { t_end } else { self.state.time + dt };
+                let motion = kinematics(t_new);
+                self.check_kinematics(&motion)?;
+                self.step(dt, t_new, &motion, window)?;
+                self.state.last_limit = if dt < stable { Limit::Landing } else { limit };
+            }
+            Ok(())
+        })
     }
 
     /// Refuses a motion that is not finite, or that turns a 2D slice out of its x-z plane.
@@ -245,40 +258,49 @@ impl<const D: usize> Solver<D> {
     /// that began at `window`: the first step opens it, so that a refused first step leaves the
     /// last advance's mean loads in place with the rest of the state.
     fn step(&mut self, dt: f64, t_new: f64, kinematics: &TankKinematics, window: f64) -> Result<(), SolverError> {
-        let Self { config, state, trial, scratch, pool, .. } = self;
+        let Self { config, state, trial, scratch, .. } = self;
         trial.clone_from(state);
         if trial.impulse.since != window {
             trial.impulse = Impulse::opening_at(window);
         }
-        let frozen = trial.frozen;
-        let before = (trial.loads, config.rigid(&trial.kinematics, trial.time, &frozen));
-        pool.install(|| {
-            drift(config, trial, scratch, dt);
-            check_drift(config, trial)?;
-            scratch.velocities.clone_from(&trial.particles.velocity);
-            let nm = config.newmark;
-            scratch.velocities[..trial.particles.n_fluid]
-                .par_iter_mut()
-                .zip(scratch.predicted_velocity.par_iter().zip(trial.acceleration.par_iter()))
-                .for_each(|(u, (u_p, a))| *u = nm.evaluation_velocity(u_p, a, dt));
-            let power = evaluate(config, trial, scratch, kinematics, t_new);
-            correct(config, trial, scratch, dt);
-            trial.budget.add_step(&power, dt);
-            let after = config.rigid(kinematics, t_new, &frozen);
-            trial.impulse.add_step((&before.0, &before.1), (&trial.loads, &after), config.newmark.gamma, dt);
-            check_finite(trial)
-        })
-        .map_err(|reason| SolverError::Unstable { time: state.time, reason })?;
+        newmark_step(config, trial, scratch, kinematics, dt, t_new)
+            .map_err(|reason| SolverError::Unstable { time: state.time, reason })?;
         trial.time = t_new;
         trial.steps += 1;
         trial.last_dt = dt;
-        // In the instance's pool: outside it rayon would start its global pool, whose threads
-        // outlive the solver.
-        trial.limits = pool.install(|| limits(config, trial));
+        trial.limits = limits(config, trial);
         check_limits(config, &trial.limits).map_err(|reason| SolverError::Unstable { time: state.time, reason })?;
         std::mem::swap(state, trial);
         Ok(())
     }
+}
+
+/// Drift, force evaluation and correction of one step on `trial` (on the solver's pool), with
+/// the step's loads added to the impulse; the reason when the step went unsound.
+fn newmark_step<const D: usize>(
+    config: &Config<D>,
+    trial: &mut State<D>,
+    scratch: &mut Scratch<D>,
+    kinematics: &TankKinematics,
+    dt: f64,
+    t_new: f64,
+) -> Result<(), String> {
+    let frozen = trial.frozen;
+    let before = (trial.loads, config.rigid(&trial.kinematics, trial.time, &frozen));
+    drift(config, trial, scratch, dt);
+    check_drift(config, trial)?;
+    scratch.velocities.clone_from(&trial.particles.velocity);
+    let nm = config.newmark;
+    scratch.velocities[..trial.particles.n_fluid]
+        .par_iter_mut()
+        .zip(scratch.predicted_velocity.par_iter().zip(trial.acceleration.par_iter()))
+        .for_each(|(u, (u_p, a))| *u = nm.evaluation_velocity(u_p, a, dt));
+    let power = evaluate(config, trial, scratch, kinematics, t_new);
+    correct(config, trial, scratch, dt);
+    trial.budget.add_step(&power, dt);
+    let after = config.rigid(kinematics, t_new, &frozen);
+    trial.impulse.add_step((&before.0, &before.1), (&trial.loads, &after), config.newmark.gamma, dt);
+    check_finite(trial)
 }
 
 /// The liquid as it stands, frozen: its mass, centre of mass and inertia about `pivot`, world

@@ -20,7 +20,7 @@ pub fn sample<const D: usize, T>(scene: &Scene, sample: impl FnMut(&Solver<D>) -
 /// `sample` with the tank moved by `kinematics` instead of the scene's motion.
 pub fn sample_moving<const D: usize, T>(
     scene: &Scene,
-    kinematics: &dyn Fn(f64) -> TankKinematics,
+    kinematics: &(dyn Fn(f64) -> TankKinematics + Sync),
     mut sample: impl FnMut(&Solver<D>) -> T,
 ) -> Result<Vec<T>, SolverError> {
     let mut sim = Simulation::new(scene, kinematics(0.0))?;
