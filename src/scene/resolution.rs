@@ -30,15 +30,15 @@ pub struct Rung {
 }
 
 /// docs/accuracy.md, "Millimetre tank, 2D": L/25, L/50, L/100. The errors are the ladder's of
-/// 2026-12-17 (settled start, compressed lattice); the wall times are the quiet machine's of the
-/// ladder before it.
+/// 2026-12-21 (the default numerics since: eq. 78's artificial viscosity, eq. 88's mirrors at
+/// 90 deg); the wall times are the quiet machine's of the ladder before eq. 78.
 pub const LADDER: [Rung; 3] = [
-    Rung { particles_along: 25.0, frequency_error: -0.01845, force_error: 0.01035, wall_time_per_second: (6.4, 12.8) },
-    Rung { particles_along: 50.0, frequency_error: -0.00825, force_error: 0.00537, wall_time_per_second: (36.0, 72.0) },
+    Rung { particles_along: 25.0, frequency_error: -0.02709, force_error: 0.00853, wall_time_per_second: (6.4, 12.8) },
+    Rung { particles_along: 50.0, frequency_error: -0.00747, force_error: 0.00177, wall_time_per_second: (36.0, 72.0) },
     Rung {
         particles_along: 100.0,
-        frequency_error: -0.00326,
-        force_error: 0.00272,
+        frequency_error: -0.00100,
+        force_error: 0.00122,
         wall_time_per_second: (241.0, 356.0),
     },
 ];
