@@ -256,7 +256,9 @@ impl<const D: usize> Solver<D> {
     /// One Newmark step of size dt ending at t_new, computed on a copy of the state that
     /// replaces it only when the step is sound. Its loads add to the impulse of the advance
     /// that began at `window`: the first step opens it, so that a refused first step leaves the
-    /// last advance's mean loads in place with the rest of the state.
+    /// last advance's mean loads in place with the rest of the state. Runs on the solver's pool,
+    /// which `advance_to` installs: outside it rayon would start its global pool, whose threads
+    /// outlive the solver (an FMU loaded and freed many times would pile them up).
     fn step(&mut self, dt: f64, t_new: f64, kinematics: &TankKinematics, window: f64) -> Result<(), SolverError> {
         let Self { config, state, trial, scratch, .. } = self;
         trial.clone_from(state);
