@@ -4,7 +4,7 @@
 //! (validation 4), and the 2D slice's refusal of rotation out of its plane.
 
 use nalgebra::Vector3;
-use slosh::run::simulation::{Simulation, SolverError, TankKinematics};
+use slosh::run::simulation::{KinematicsAt, Simulation, SolverError, TankKinematics};
 use slosh::scene::{Scene, Switch};
 use slosh::studies::scenes::{example_scene, pitched_harmonically, pitched_tank, spinning_tank};
 use slosh::studies::validation::{forced_vortex, pitch_response, steady_tilt};
@@ -93,7 +93,7 @@ fn layer(seconds: f64) -> Scene {
 }
 
 /// Runs `scene` to its end time under `kinematics`; the force and sloshing force on the tank.
-fn loads(scene: &Scene, kinematics: &(dyn Fn(f64) -> TankKinematics + Sync)) -> (Vector3<f64>, Vector3<f64>) {
+fn loads(scene: &Scene, kinematics: &KinematicsAt<'_>) -> (Vector3<f64>, Vector3<f64>) {
     let mut sim = Simulation::new(scene, kinematics(0.0)).unwrap();
     sim.advance_to(scene.output.end_time, kinematics).unwrap();
     let d = sim.diagnostics();

@@ -29,7 +29,8 @@ pub fn dam_break_2d() -> Scene {
     s
 }
 
-/// The dam break at 27 x 54 = 1,458 liquid particles, the FMU's tank's count with its walls.
+/// The dam break at 27 x 54 = 1,458 liquid particles, about as many as the FMU's default tank
+/// holds with its walls (800 + 704).
 fn small_dam_break_2d() -> Scene {
     let mut s = dam_break_2d();
     s.numerics.dx = s.fill.column_length.expect("a column") / 27.0;

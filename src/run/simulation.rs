@@ -12,7 +12,7 @@ use std::any::Any;
 use std::path::Path;
 
 pub use crate::solver::SolverError;
-pub use crate::solver::frame::TankKinematics;
+pub use crate::solver::frame::{KinematicsAt, TankKinematics};
 
 enum Dimensioned {
     Two(Solver<2>),
@@ -104,11 +104,7 @@ impl Simulation {
         })
     }
 
-    pub fn advance_to(
-        &mut self,
-        t_end: f64,
-        kinematics: &(dyn Fn(f64) -> TankKinematics + Sync),
-    ) -> Result<(), SolverError> {
+    pub fn advance_to(&mut self, t_end: f64, kinematics: &KinematicsAt<'_>) -> Result<(), SolverError> {
         with_solver!(mut self, s => s.advance_to(t_end, kinematics))
     }
 

@@ -35,6 +35,10 @@ pub const fn vertical_axis<const D: usize>() -> usize {
     D - 1
 }
 
+/// The tank's motion as a function of time, as an advance reads it: `Sync`, since the advance
+/// runs on the solver's worker pool.
+pub type KinematicsAt<'a> = dyn Fn(f64) -> TankKinematics + Sync + 'a;
+
 /// Motion of the tank relative to an inertial frame at one instant (eq. 82). The vectors are in
 /// tank axes, as an accelerometer and a gyroscope fixed to the tank read them.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]

@@ -26,7 +26,7 @@ use crate::sph::timestep::{self, Limit, Limits};
 use budget::{Budget, liquid_energy};
 use checks::{check_drift, check_finite, check_limits};
 use config::Config;
-use frame::{TankKinematics, to_world};
+use frame::{KinematicsAt, TankKinematics, to_world};
 use nalgebra::{Matrix3, SVector, Vector3};
 use particles::Particles;
 use passes::{Scratch, bytes, cell_grid, correct, drift, evaluate, limits};
@@ -210,11 +210,7 @@ impl<const D: usize> Solver<D> {
     /// Sub-cycles to exactly `t_end`, with the tank motion given as a function of time; the
     /// mean loads average over this advance from its first step on. On an unstable step the
     /// state before that step is kept and the error says why.
-    pub fn advance_to(
-        &mut self,
-        t_end: f64,
-        kinematics: &(dyn Fn(f64) -> TankKinematics + Sync),
-    ) -> Result<(), SolverError> {
+    pub fn advance_to(&mut self, t_end: f64, kinematics: &KinematicsAt<'_>) -> Result<(), SolverError> {
         // The whole advance runs on the pool's thread: handing each step (or each pass) over
         // from the caller's thread and back costs two futex wake-ups, a few per cent of a step
         // of the FMU's small tank.

@@ -5,7 +5,7 @@
 use crate::cosim::analysis;
 use crate::run::diagnostics::Observer;
 use crate::run::simulation::Simulation;
-use crate::run::simulation::TankKinematics;
+use crate::run::simulation::{KinematicsAt, TankKinematics};
 use crate::run::standalone::{output_times, prescribed};
 use crate::scene::{Motion, Scene};
 use crate::solver::{Solver, SolverError};
@@ -20,7 +20,7 @@ pub fn sample<const D: usize, T>(scene: &Scene, sample: impl FnMut(&Solver<D>) -
 /// `sample` with the tank moved by `kinematics` instead of the scene's motion.
 pub fn sample_moving<const D: usize, T>(
     scene: &Scene,
-    kinematics: &(dyn Fn(f64) -> TankKinematics + Sync),
+    kinematics: &KinematicsAt<'_>,
     mut sample: impl FnMut(&Solver<D>) -> T,
 ) -> Result<Vec<T>, SolverError> {
     let mut sim = Simulation::new(scene, kinematics(0.0))?;
