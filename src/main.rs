@@ -3,7 +3,8 @@
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use slosh::run::standalone::{RunOptions, run};
-use slosh::scene::Scene;
+use slosh::scene::{Scene, VectorCode};
+use slosh::solver::instructions::Instructions;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -57,6 +58,10 @@ enum Command {
         /// time per step over this run's (measure both on one machine, in one session).
         #[arg(long, value_name = "FILE")]
         baseline: Option<PathBuf>,
+        /// Run the pair loops on the baseline x86-64 instructions (numerics.vector_code =
+        /// "off") instead of the widest vector instructions the CPU offers.
+        #[arg(long)]
+        no_vector_code: bool,
     },
     /// Package SloshingTank.fmu (FMI 2.0 Co-Simulation) from the libslosh.so built beside this
     /// executable (`cargo build --release` builds both).
@@ -70,14 +75,17 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run { scene, out, threads, end_time } => run_command(&scene, out, threads, end_time),
-        Command::Bench { threads, steps, repeats, only_2d, h_over_dx, terms, save, baseline } => bench_command(
-            &threads,
-            steps,
-            repeats,
-            &slosh::run::bench::Selection { only_2d, h_over_dx, terms },
-            save.as_deref(),
-            baseline.as_deref(),
-        ),
+        Command::Bench { threads, steps, repeats, only_2d, h_over_dx, terms, save, baseline, no_vector_code } => {
+            let vector_code = if no_vector_code { VectorCode::Off } else { VectorCode::Auto };
+            bench_command(
+                &threads,
+                steps,
+                repeats,
+                &slosh::run::bench::Selection { only_2d, h_over_dx, terms, vector_code },
+                save.as_deref(),
+                baseline.as_deref(),
+            )
+        }
         Command::Fmu { out } => fmu_command(&out),
     };
     match result {
@@ -99,12 +107,13 @@ fn run_command(path: &Path, out: PathBuf, threads: Option<usize>, end_time: Opti
         scene.validate().map_err(|e| e.to_string())?;
     }
     eprintln!(
-        "slosh: {}D, dx = {} m, h = {} m, c0 = {} m/s{}",
+        "slosh: {}D, dx = {} m, h = {} m, c0 = {} m/s{}, pair loops on {}",
         scene.dimension,
         scene.numerics.dx,
         scene.resolve().smoothing_length,
         scene.resolve().sound_speed,
-        if scene.fluid.sound_speed.is_none() { " (Mach rule)" } else { "" }
+        if scene.fluid.sound_speed.is_none() { " (Mach rule)" } else { "" },
+        Instructions::choose(scene.numerics.vector_code).name()
     );
     for line in scene.report() {
         eprintln!("slosh: {line}");
@@ -155,6 +164,7 @@ fn bench_command(
 ) -> Result<(), String> {
     use slosh::run::bench;
     let baseline = baseline.map(bench::load).transpose()?;
+    println!("pair loops on {}", Instructions::choose(selection.vector_code).name());
     let compared = if baseline.is_some() { " speed-up vs baseline |" } else { "" };
     let rule = if baseline.is_some() { " --- |" } else { "" };
     println!(

@@ -34,7 +34,11 @@ impl SloshingTank {
         scene.validate().map_err(|e| format!("invalid parameter {}", describe_scene_error(&e)))?;
         let simulation = Simulation::new(scene, kinematics(&self.values.inputs)).map_err(|e| e.to_string())?;
         let (fluid, walls) = simulation.particle_count();
-        let mut log = vec![format!("{fluid} fluid and {walls} wall particles, c0 = {} m/s", simulation.sound_speed())];
+        let mut log = vec![format!(
+            "{fluid} fluid and {walls} wall particles, c0 = {} m/s, pair loops on {} (numerics.vector_code)",
+            simulation.sound_speed(),
+            simulation.instructions()
+        )];
         log.extend(scene.report());
         self.values.outputs = Some(simulation.diagnostics());
         self.simulation = Some(simulation);

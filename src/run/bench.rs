@@ -4,7 +4,7 @@
 
 use crate::run::simulation::Simulation;
 use crate::run::standalone::prescribed;
-use crate::scene::{ArtificialViscosity, DensityDiffusion, Motion, Scene, Switch};
+use crate::scene::{ArtificialViscosity, DensityDiffusion, Motion, Scene, Switch, VectorCode};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::time::Instant;
@@ -71,6 +71,9 @@ pub struct Selection {
     /// Adds the 2D case once with each term switched off, so that the difference in time is
     /// that term's cost.
     pub terms: bool,
+    /// The pair loops' instructions in every case (`numerics.vector_code`). The case names
+    /// stay, so that a run saved with one compares with a run of the other.
+    pub vector_code: VectorCode,
 }
 
 pub fn cases(selection: &Selection) -> Vec<Case> {
@@ -93,6 +96,9 @@ pub fn cases(selection: &Selection) -> Vec<Case> {
             case.scene.numerics.h_over_dx = ratio;
             case.name = format!("{}, h = {ratio} dx", case.name);
         }
+    }
+    for case in &mut cases {
+        case.scene.numerics.vector_code = selection.vector_code;
     }
     cases
 }

@@ -97,6 +97,11 @@ impl Simulation {
         with_solver!(self, s => s.config().eos.c0)
     }
 
+    /// The instruction set the pair loops run on, by name.
+    pub fn instructions(&self) -> &'static str {
+        with_solver!(self, s => s.config().instructions.name())
+    }
+
     pub fn particle_count(&self) -> (usize, usize) {
         with_solver!(self, s => {
             let p = &s.state().particles;

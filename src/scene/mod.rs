@@ -134,6 +134,9 @@ pub struct Numerics {
     pub laminar_operator: LaminarOperator,
     /// Worker threads; 0 uses every core.
     pub threads: usize,
+    /// The instructions the pair loops run on: the widest vector instructions the CPU offers,
+    /// or the baseline x86-64 build's. Both give bit-identical results.
+    pub vector_code: VectorCode,
     /// A step whose |rho/rho0 - 1| exceeds this is refused as unstable.
     pub max_density_deviation: f64,
     /// A stability limit asking for a step below this fraction of the CFL step at rest,
@@ -176,6 +179,18 @@ pub struct SurfaceTension {
     pub fluid_strength: Option<f64>,
     /// Pairwise fluid-wall strength s_fw; absent = from the contact angle by Young's law.
     pub wall_strength: Option<f64>,
+}
+
+/// Which instructions the pair loops run on (issue 15, target 4).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum VectorCode {
+    /// The widest the CPU offers, found at run time: AVX-512, else AVX2 with FMA, else the
+    /// baseline's.
+    #[default]
+    Auto,
+    /// The baseline x86-64 build's (SSE2), whatever the CPU offers.
+    Off,
 }
 
 /// A term's switch: on, off, or `auto`, on where the scene's dimensionless groups say the term
@@ -400,6 +415,7 @@ impl Default for Numerics {
             // resolved wall shear (Poiseuille, docs/validation.md 5)
             laminar_operator: LaminarOperator::Morris,
             threads: 0,
+            vector_code: VectorCode::Auto,
             max_density_deviation: 0.2,
             min_dt_fraction: 1e-3,
             settle: Switch::Auto,

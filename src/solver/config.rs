@@ -4,6 +4,7 @@ use crate::scene::motion::Gravity;
 use crate::scene::{ArtificialViscosity, DensityDiffusion, LaminarOperator, Scene, SurfaceTensionModel, WallSlip};
 use crate::solver::frame::{Hold, TankFrame, TankKinematics, to_solver, to_world};
 use crate::solver::geometry;
+use crate::solver::instructions::Instructions;
 use crate::solver::settling;
 use crate::solver::state::{Frozen, Rigid};
 use crate::sph::contact_angle::ContactAngle;
@@ -64,6 +65,8 @@ pub struct Config<const D: usize> {
     pub settle: Option<Hold>,
     /// What holds the liquid while it settles (eq. 80); None when it runs free.
     pub hold: Option<Hold>,
+    /// The instruction set the pair loops run on.
+    pub instructions: Instructions,
 }
 
 impl<const D: usize> Config<D> {
@@ -108,6 +111,7 @@ impl<const D: usize> Config<D> {
             reference_point: Vector3::from(scene.tank.reference_point),
             settle: settling::plan(scene, &resolved),
             hold: None,
+            instructions: Instructions::choose(n.vector_code),
         }
     }
 

@@ -15,6 +15,7 @@ pub mod checks;
 pub mod config;
 pub mod frame;
 pub mod geometry;
+pub mod instructions;
 pub mod particles;
 pub mod passes;
 pub mod settling;

@@ -221,18 +221,29 @@ pub(super) fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, sc
 
     let (kernel, grid, mid, u_p) =
         (config.kernel, &scratch.grid, scratch.positions.as_slice(), scratch.predicted_velocity.as_slice());
-    let mass = p.mass.as_slice();
+    let (mass, instructions) = (p.mass.as_slice(), config.instructions);
     scratch.continuity_rate.par_iter_mut().enumerate().for_each(|(i, rate)| {
-        let mut sum = 0.0;
-        let (sum_ref, u_i) = (&mut sum, u_p[i]);
-        // move: the closure holds copies of what it reads (see fluid_rates).
-        grid.for_each_neighbour(mid, &mid[i], move |j, x_ij, r| {
-            if j == i {
-                return;
-            }
-            *sum_ref += continuity::velocity_divergence(mass[j], &(u_i - u_p[j]), &kernel.gradient(&x_ij, r));
-        });
-        *rate = sum;
+        *rate = instructions.run(
+            #[inline(always)]
+            || {
+                let mut sum = 0.0;
+                let (sum_ref, u_i) = (&mut sum, u_p[i]);
+                // move: the closure holds copies of what it reads (see fluid_rates).
+                grid.for_each_neighbour(
+                    mid,
+                    &mid[i],
+                    #[inline(always)]
+                    move |j, x_ij, r| {
+                        if j == i {
+                            return;
+                        }
+                        *sum_ref +=
+                            continuity::velocity_divergence(mass[j], &(u_i - u_p[j]), &kernel.gradient(&x_ij, r));
+                    },
+                );
+                sum
+            },
+        )
     });
 
     let eos = config.eos;
@@ -327,7 +338,13 @@ pub(super) fn evaluate<const D: usize>(
     }
     let mut rates = std::mem::take(&mut scratch.rates);
     let scratch_view: &Scratch<D> = scratch;
-    rates.par_iter_mut().enumerate().for_each(|(i, out)| *out = fluid_rates(config, &frame, p, scratch_view, i));
+    let instructions = config.instructions;
+    rates.par_iter_mut().enumerate().for_each(|(i, out)| {
+        *out = instructions.run(
+            #[inline(always)]
+            || fluid_rates(config, &frame, p, scratch_view, i),
+        )
+    });
     scratch.rates = rates;
 
     let mut loads = Loads::default();
@@ -362,16 +379,27 @@ fn extrapolate_walls<const D: usize>(
     let (kernel, grid, velocities) = (&config.kernel, &scratch.grid, &scratch.velocities);
     // the pairwise force's cohesion the walls do not match (pairwise_force.rs, walls)
     let pressure_offset = config.pairwise.map_or(0.0, |pairwise| pairwise.wall_pressure_offset::<D>(config.dx));
-    let pr: &Particles<D> = p;
+    let (pr, instructions): (&Particles<D>, _) = (p, config.instructions);
     (nf..pr.len())
         .into_par_iter()
         .map(|w| {
-            let mut sums = WallSums::default();
             let x_w = &pr.position[w];
-            grid.for_each_fluid_neighbour(&pr.position, x_w, |f, x_wf, r| {
-                sums.add(kernel.value(r), pr.pressure[f], pr.density[f], &x_wf, &velocities[f]);
-            });
-            sums.finish(
+            let gather = instructions.run(
+                #[inline(always)]
+                || {
+                    let mut sums = WallSums::default();
+                    grid.for_each_fluid_neighbour(
+                        &pr.position,
+                        x_w,
+                        #[inline(always)]
+                        |f, x_wf, r| {
+                            sums.add(kernel.value(r), pr.pressure[f], pr.density[f], &x_wf, &velocities[f]);
+                        },
+                    );
+                    sums
+                },
+            );
+            gather.finish(
                 &frame.body_acceleration(x_w, &SVector::zeros()),
                 &config.eos,
                 config.wall_slip,
@@ -392,36 +420,45 @@ fn extrapolate_walls<const D: usize>(
 fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &mut Scratch<D>) {
     let (kernel, grid, neighbours) = (config.kernel, &scratch.grid, scratch.neighbours.as_slice());
     let (velocity, csf, nf) = (config.reconstructed_viscosity, config.csf.as_ref(), p.n_fluid);
-    let csf_nb = csf_neighbourhood(config, p, grid);
+    let (csf_nb, instructions) = (csf_neighbourhood(config, p, grid), config.instructions);
     let gather = |i: usize| {
-        let (rho_i, u_i) = (neighbours[i].density, neighbours[i].velocity);
-        let mut sums = renormalisation::Sums::default();
-        let mut normal_sums = surface_tension::NormalSums::default();
-        let (sums_ref, normal_sums_ref) = (&mut sums, &mut normal_sums);
-        // move: the closure holds copies of what it reads (see fluid_rates).
-        let visit = move |j: usize, x_ij: SVector<f64, D>, r: f64| {
-            if j == i {
-                return;
-            }
-            let (n, f) = (&neighbours[j], kernel.gradient_factor(r));
-            if j < nf {
-                sums_ref.add(&x_ij, f, n.volume, rho_i, n.density);
-                if velocity {
-                    sums_ref.add_velocity(&x_ij, f, n.volume, &(n.velocity - u_i));
+        instructions.run(
+            #[inline(always)]
+            || {
+                let (rho_i, u_i) = (neighbours[i].density, neighbours[i].velocity);
+                let mut sums = renormalisation::Sums::default();
+                let mut normal_sums = surface_tension::NormalSums::default();
+                let (sums_ref, normal_sums_ref) = (&mut sums, &mut normal_sums);
+                // The CSF's first gather reads the walls too: one scan serves both.
+                let with_walls = csf.is_some();
+                grid.for_each_neighbour_among(
+                    &p.position,
+                    &p.position[i],
+                    with_walls,
+                    // move: the closure holds copies of what it reads (see fluid_rates).
+                    #[inline(always)]
+                    move |j: usize, x_ij: SVector<f64, D>, r: f64| {
+                        if j == i {
+                            return;
+                        }
+                        let (n, f) = (&neighbours[j], kernel.gradient_factor(r));
+                        if j < nf {
+                            sums_ref.add(&x_ij, f, n.volume, rho_i, n.density);
+                            if velocity {
+                                sums_ref.add_velocity(&x_ij, f, n.volume, &(n.velocity - u_i));
+                            }
+                        }
+                        if let Some(csf) = csf {
+                            normal_sums_ref.add(csf, &x_ij, r, f, n.volume, j >= nf);
+                        }
+                    },
+                );
+                if with_walls {
+                    normal_sums.add_images(&csf_nb, i);
                 }
-            }
-            if let Some(csf) = csf {
-                normal_sums_ref.add(csf, &x_ij, r, f, n.volume, j >= nf);
-            }
-        };
-        // The CSF's first gather reads the walls too: one scan serves both.
-        if csf.is_some() {
-            grid.for_each_neighbour(&p.position, &p.position[i], visit);
-            normal_sums.add_images(&csf_nb, i);
-        } else {
-            grid.for_each_fluid_neighbour(&p.position, &p.position[i], visit);
-        }
-        (sums, normal_sums)
+                (sums, normal_sums)
+            },
+        )
     };
     let finish = |i: usize,
                   out: &mut Renormalised<D>,
@@ -462,24 +499,31 @@ fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &m
 /// when that runs.
 fn surface_tension_pass<const D: usize>(config: &Config<D>, csf: &Csf, p: &Particles<D>, scratch: &mut Scratch<D>) {
     let buffers = &mut scratch.csf;
-    let nb = csf_neighbourhood(config, p, &scratch.grid);
+    let (nb, instructions) = (csf_neighbourhood(config, p, &scratch.grid), config.instructions);
     if !config.renormalises() {
-        buffers.normals.par_iter_mut().enumerate().for_each(|(i, out)| *out = surface_tension::normals(csf, &nb, i));
+        buffers.normals.par_iter_mut().enumerate().for_each(|(i, out)| {
+            *out = instructions.run(
+                #[inline(always)]
+                || surface_tension::normals(csf, &nb, i),
+            )
+        });
     }
     let normals = &buffers.normals;
     surface_tension::mark_surface_cells(csf, &scratch.grid, normals, &mut buffers.surface_cells);
     let surface_cells = &buffers.surface_cells;
-    buffers
-        .smoothed
-        .par_iter_mut()
-        .enumerate()
-        .for_each(|(i, out)| *out = surface_tension::smoothed(csf, &nb, normals, surface_cells, i));
+    buffers.smoothed.par_iter_mut().enumerate().for_each(|(i, out)| {
+        *out = instructions.run(
+            #[inline(always)]
+            || surface_tension::smoothed(csf, &nb, normals, surface_cells, i),
+        )
+    });
     let smoothed = &buffers.smoothed;
-    buffers
-        .acceleration
-        .par_iter_mut()
-        .enumerate()
-        .for_each(|(i, out)| *out = surface_tension::csf_acceleration(csf, &nb, normals, smoothed, i));
+    buffers.acceleration.par_iter_mut().enumerate().for_each(|(i, out)| {
+        *out = instructions.run(
+            #[inline(always)]
+            || surface_tension::csf_acceleration(csf, &nb, normals, smoothed, i),
+        )
+    });
 }
 
 /// What the CSF gathers read of the particles.
@@ -540,6 +584,8 @@ fn supplied_by_tank<const D: usize>(
 }
 
 /// Eq. 16 and the delta-SPH rate of liquid particle i, and what its wall neighbours take.
+/// Inlined into the instruction set's clone (`Instructions::run`).
+#[inline(always)]
 fn fluid_rates<const D: usize>(
     config: &Config<D>,
     frame: &TankFrame<D>,
@@ -565,78 +611,84 @@ fn fluid_rates<const D: usize>(
     let sums = &mut rates;
     // A move closure holds its own copies of these constants, which the compiler keeps in
     // registers; through captured references it would reload them at every pair.
-    scratch.grid.for_each_neighbour(&p.position, &x_i, move |j, x_ij, r| {
-        if j == i {
-            return;
-        }
-        let rates = &mut *sums;
-        let n = &neighbours[j];
-        let is_wall = j >= nf;
-        let f = kernel.gradient_factor(r);
-        let u_ij = u_i - n.velocity;
-        // One division serves both viscous terms: 1/((r^2 + eta^2) rho_ij) and, times rho_ij,
-        // 1/(r^2 + eta^2).
-        let rho_ij = 0.5 * (rho_i + n.density);
-        let inv_r2_rho = 1.0 / ((r * r + eta2) * rho_ij);
-        let u_dot_x = u_i.dot(&x_ij);
-        let (mut grad_coefficient, mut pressure_part, mut viscous_part) = (0.0, 0.0, 0.0);
-        if pressure {
-            pressure_part = momentum::pressure_coefficient(n.mass, me.p_over_rho2, n.p_over_rho2);
-            grad_coefficient += pressure_part;
-        }
-        if artificial {
-            // Walls are at rest in the tank frame. Choosing the scalar u . x rather than the
-            // vector u: without AVX a vector select costs 7 instructions.
-            let approach = if is_wall && reconstructed {
-                // the wall's tangential velocity is the liquid's: only the normal approach
-                let normal = &wall_normals[j - nf];
-                u_i.dot(normal) * x_ij.dot(normal)
-            } else if is_wall {
-                u_dot_x
-            } else if reconstructed {
-                let strain = |gradient: &SMatrix<f64, D, D>| x_ij.dot(&(gradient * x_ij));
-                let (strain_i, strain_j) = (strain(&gradients[i]), strain(&gradients[j]));
-                viscosity::reconstructed_approach(u_ij.dot(&x_ij), strain_i, strain_j)
-            } else {
-                u_ij.dot(&x_ij)
-            };
-            viscous_part = n.mass * viscosity::artificial_viscosity(alpha, c0, h, approach, inv_r2_rho);
-            grad_coefficient -= viscous_part;
-        }
-        let mut acc = x_ij * (f * grad_coefficient);
-        rates.power.pressure += f * pressure_part * u_dot_x;
-        rates.power.artificial_viscosity -= f * viscous_part * u_dot_x;
-        if laminar && (laminar_walls || !is_wall) {
-            let term = if monaghan_cleary {
-                x_ij * (f * viscosity::monaghan_cleary_coefficient::<D>(nu, n.mass, u_ij.dot(&x_ij), inv_r2_rho))
-            } else {
-                u_ij * viscosity::laminar_viscosity_coefficient(
-                    nu,
-                    n.volume,
-                    n.mass * inv_rho_i,
-                    f,
-                    r,
-                    inv_r2_rho * rho_ij,
-                )
-            };
-            acc += term;
-            rates.power.laminar_viscosity += u_i.dot(&term);
-        }
-        if let Some(pairwise) = &pairwise {
-            let term = pairwise.pair_acceleration(is_wall, &x_ij, r, m_i);
-            acc += term;
-            rates.power.surface_tension += u_i.dot(&term);
-        }
-        if is_wall {
-            rates.wall_acceleration += acc;
-            let arm = to_world(&(x_i - x_ij)) - reference;
-            rates.wall_moment += arm.cross(&to_world(&(-acc * m_i)));
-        } else if diffusion != DensityDiffusion::Off {
-            let psi = continuity::psi(diffusion, rho_i, n.density, &me.density_gradient, &n.density_gradient, &x_ij);
-            rates.diffusion += continuity::diffusion_pair(psi, f, n.volume);
-        }
-        rates.acceleration += acc;
-    });
+    scratch.grid.for_each_neighbour(
+        &p.position,
+        &x_i,
+        #[inline(always)]
+        move |j, x_ij, r| {
+            if j == i {
+                return;
+            }
+            let rates = &mut *sums;
+            let n = &neighbours[j];
+            let is_wall = j >= nf;
+            let f = kernel.gradient_factor(r);
+            let u_ij = u_i - n.velocity;
+            // One division serves both viscous terms: 1/((r^2 + eta^2) rho_ij) and, times rho_ij,
+            // 1/(r^2 + eta^2).
+            let rho_ij = 0.5 * (rho_i + n.density);
+            let inv_r2_rho = 1.0 / ((r * r + eta2) * rho_ij);
+            let u_dot_x = u_i.dot(&x_ij);
+            let (mut grad_coefficient, mut pressure_part, mut viscous_part) = (0.0, 0.0, 0.0);
+            if pressure {
+                pressure_part = momentum::pressure_coefficient(n.mass, me.p_over_rho2, n.p_over_rho2);
+                grad_coefficient += pressure_part;
+            }
+            if artificial {
+                // Walls are at rest in the tank frame. Choosing the scalar u . x rather than the
+                // vector u: without AVX a vector select costs 7 instructions.
+                let approach = if is_wall && reconstructed {
+                    // the wall's tangential velocity is the liquid's: only the normal approach
+                    let normal = &wall_normals[j - nf];
+                    u_i.dot(normal) * x_ij.dot(normal)
+                } else if is_wall {
+                    u_dot_x
+                } else if reconstructed {
+                    let strain = |gradient: &SMatrix<f64, D, D>| x_ij.dot(&(gradient * x_ij));
+                    let (strain_i, strain_j) = (strain(&gradients[i]), strain(&gradients[j]));
+                    viscosity::reconstructed_approach(u_ij.dot(&x_ij), strain_i, strain_j)
+                } else {
+                    u_ij.dot(&x_ij)
+                };
+                viscous_part = n.mass * viscosity::artificial_viscosity(alpha, c0, h, approach, inv_r2_rho);
+                grad_coefficient -= viscous_part;
+            }
+            let mut acc = x_ij * (f * grad_coefficient);
+            rates.power.pressure += f * pressure_part * u_dot_x;
+            rates.power.artificial_viscosity -= f * viscous_part * u_dot_x;
+            if laminar && (laminar_walls || !is_wall) {
+                let term = if monaghan_cleary {
+                    x_ij * (f * viscosity::monaghan_cleary_coefficient::<D>(nu, n.mass, u_ij.dot(&x_ij), inv_r2_rho))
+                } else {
+                    u_ij * viscosity::laminar_viscosity_coefficient(
+                        nu,
+                        n.volume,
+                        n.mass * inv_rho_i,
+                        f,
+                        r,
+                        inv_r2_rho * rho_ij,
+                    )
+                };
+                acc += term;
+                rates.power.laminar_viscosity += u_i.dot(&term);
+            }
+            if let Some(pairwise) = &pairwise {
+                let term = pairwise.pair_acceleration(is_wall, &x_ij, r, m_i);
+                acc += term;
+                rates.power.surface_tension += u_i.dot(&term);
+            }
+            if is_wall {
+                rates.wall_acceleration += acc;
+                let arm = to_world(&(x_i - x_ij)) - reference;
+                rates.wall_moment += arm.cross(&to_world(&(-acc * m_i)));
+            } else if diffusion != DensityDiffusion::Off {
+                let psi =
+                    continuity::psi(diffusion, rho_i, n.density, &me.density_gradient, &n.density_gradient, &x_ij);
+                rates.diffusion += continuity::diffusion_pair(psi, f, n.volume);
+            }
+            rates.acceleration += acc;
+        },
+    );
     rates.acceleration += frame.body_acceleration(&x_i, &u_i);
     rates.power.tank_motion = frame.tank_motion_power(&x_i, &u_i);
     if config.csf.is_some() {

@@ -7,6 +7,9 @@
 //! the walls', so a query scans contiguous memory: the cells along x of one row of the stencil
 //! are adjacent in that order, which makes each row one run of candidates (3 runs in 2D, 9 in 3D,
 //! instead of 9 or 27 cells), and the fluid-only query stops before the walls' block.
+//!
+//! The queries are `#[inline(always)]`: a pass's gather is compiled for the instruction set
+//! its run chose (solver/instructions.rs) only as far as its calls are inlined into it.
 
 use nalgebra::SVector;
 use std::ops::Range;
@@ -75,6 +78,7 @@ impl<const D: usize> CellGrid<D> {
         }
     }
 
+    #[inline(always)]
     fn cell_coords(&self, x: &SVector<f64, D>) -> [usize; D] {
         let mut c = [0usize; D];
         for a in 0..D {
@@ -85,6 +89,7 @@ impl<const D: usize> CellGrid<D> {
         c
     }
 
+    #[inline(always)]
     fn linear(&self, c: &[usize; D]) -> usize {
         let mut index = 0;
         for a in (0..D).rev() {
@@ -106,7 +111,11 @@ impl<const D: usize> CellGrid<D> {
     /// particle within the support of x lies in one.
     pub fn any_marked_in_reach(&self, x: &SVector<f64, D>, marked: &[bool]) -> bool {
         let mut any = false;
-        self.for_each_run(x, |run, _| any = any || marked[run.first..=run.last].contains(&true));
+        self.for_each_run(
+            x,
+            #[inline(always)]
+            |run, _| any = any || marked[run.first..=run.last].contains(&true),
+        );
         any
     }
 
@@ -149,40 +158,57 @@ impl<const D: usize> CellGrid<D> {
     /// x_ij = x - x_j taken to the nearest periodic image. The point itself is included when
     /// it is one of the particles (r = 0): callers skip j == i. `positions` are those the grid
     /// was built on; the search scans the grid's cell-ordered copy of them.
-    #[inline]
+    #[inline(always)]
     pub fn for_each_neighbour(
         &self,
         positions: &[SVector<f64, D>],
         x: &SVector<f64, D>,
-        mut visit: impl FnMut(usize, SVector<f64, D>, f64),
+        visit: impl FnMut(usize, SVector<f64, D>, f64),
     ) {
-        debug_assert_eq!(positions.len(), self.sorted.len(), "the grid was built on other positions");
-        self.for_each_run(x, |run, x| {
-            self.scan(self.slots(run, 0), &x, &mut visit);
-            self.scan(self.slots(run, self.n_cells), &x, &mut visit);
-        });
+        self.for_each_neighbour_among(positions, x, true, visit);
     }
 
     /// As `for_each_neighbour`, over the fluid particles only.
-    #[inline]
+    #[inline(always)]
     pub fn for_each_fluid_neighbour(
         &self,
         positions: &[SVector<f64, D>],
         x: &SVector<f64, D>,
+        visit: impl FnMut(usize, SVector<f64, D>, f64),
+    ) {
+        self.for_each_neighbour_among(positions, x, false, visit);
+    }
+
+    /// `for_each_neighbour` with `walls`, `for_each_fluid_neighbour` without.
+    #[inline(always)]
+    pub fn for_each_neighbour_among(
+        &self,
+        positions: &[SVector<f64, D>],
+        x: &SVector<f64, D>,
+        walls: bool,
         mut visit: impl FnMut(usize, SVector<f64, D>, f64),
     ) {
         debug_assert_eq!(positions.len(), self.sorted.len(), "the grid was built on other positions");
-        self.for_each_run(x, |run, x| self.scan(self.slots(run, 0), &x, &mut visit));
+        self.for_each_run(
+            x,
+            #[inline(always)]
+            |run, x| {
+                self.scan(self.slots(run, 0), &x, &mut visit);
+                if walls {
+                    self.scan(self.slots(run, self.n_cells), &x, &mut visit);
+                }
+            },
+        );
     }
 
     /// The slots of a run's cells in the block of keys from `block` on (fluid 0, walls n_cells).
-    #[inline]
+    #[inline(always)]
     fn slots(&self, run: Run, block: usize) -> Range<usize> {
         self.key_start[block + run.first] as usize..self.key_start[block + run.last + 1] as usize
     }
 
     /// Visits the slots within the support of x (already moved to the slots' periodic image).
-    #[inline]
+    #[inline(always)]
     fn scan(&self, slots: Range<usize>, x: &SVector<f64, D>, visit: &mut impl FnMut(usize, SVector<f64, D>, f64)) {
         for (x_j, &j) in self.sorted_position[slots.clone()].iter().zip(&self.sorted[slots]) {
             let x_ij = x - x_j;
@@ -196,7 +222,7 @@ impl<const D: usize> CellGrid<D> {
     /// Calls `f(run, x')` for the runs of cells around x, x' being x moved by the run's periodic
     /// shift. Along x the stencil's 3 cells merge into one run unless a periodic wrap or the
     /// grid's edge splits them.
-    #[inline]
+    #[inline(always)]
     fn for_each_run(&self, x: &SVector<f64, D>, mut f: impl FnMut(Run, SVector<f64, D>)) {
         let centre = self.cell_coords(x);
         // Offsets along the axes after x; offset[0] is stepped inside.
@@ -236,7 +262,7 @@ impl<const D: usize> CellGrid<D> {
     }
 
     /// The cell at `centre + offset` and the x shift of its periodic image, if it exists.
-    #[inline]
+    #[inline(always)]
     fn neighbour_cell(&self, centre: &[usize; D], offset: &[i64; D]) -> Option<(usize, f64)> {
         let mut c = [0usize; D];
         let mut shift = 0.0;
@@ -267,7 +293,7 @@ impl<const D: usize> CellGrid<D> {
 
 /// x moved to the periodic image that makes x - x_j the nearest-image distance of particles
 /// shifted by `shift` along x.
-#[inline]
+#[inline(always)]
 fn shifted<const D: usize>(x: &SVector<f64, D>, shift: f64) -> SVector<f64, D> {
     let mut x = *x;
     x[0] -= shift;

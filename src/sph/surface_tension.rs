@@ -231,13 +231,19 @@ impl<const D: usize> NormalSums<D> {
 /// First gather: the colour gradient and B_i over liquid and wall neighbours, eq. 25 from
 /// them, the surface test on B_i, and the wall sums of eq. 27. (The solver folds it into the
 /// renormalisation's gather when that runs: `NormalSums`.)
+#[inline(always)] // into the caller's instruction set (solver/instructions.rs)
 pub fn normals<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, i: usize) -> Normals<D> {
     let mut sums = NormalSums::default();
-    nb.grid.for_each_neighbour(nb.positions, &nb.positions[i], |j, x_ij, r| {
-        if j != i {
-            sums.add(csf, &x_ij, r, nb.kernel.gradient_factor(r), nb.volume(j), j >= nb.n_fluid);
-        }
-    });
+    nb.grid.for_each_neighbour(
+        nb.positions,
+        &nb.positions[i],
+        #[inline(always)]
+        |j, x_ij, r| {
+            if j != i {
+                sums.add(csf, &x_ij, r, nb.kernel.gradient_factor(r), nb.volume(j), j >= nb.n_fluid);
+            }
+        },
+    );
     sums.add_images(nb, i);
     sums.finish()
 }
@@ -261,6 +267,7 @@ pub fn mark_surface_cells<const D: usize>(
 
 /// Second gather: eq. 26 over the surface neighbours, then eqs. 27-32 near a wall; nothing
 /// where no cell in reach holds a surface particle (`mark_surface_cells`).
+#[inline(always)] // into the caller's instruction set (solver/instructions.rs)
 pub fn smoothed<const D: usize>(
     csf: &Csf,
     nb: &Neighbourhood<D>,
@@ -279,13 +286,18 @@ pub fn smoothed<const D: usize>(
     }
     let is_surface = |j: usize| csf.is_surface(&normals[j]);
     let (mut sum, mut weight) = (SVector::<f64, D>::zeros(), 0.0);
-    nb.grid.for_each_fluid_neighbour(nb.positions, &nb.positions[i], |j, _, r| {
-        if is_surface(j) {
-            let w = nb.kernel.value(r) * nb.volume(j);
-            sum += normals[j].normal * w;
-            weight += w;
-        }
-    });
+    nb.grid.for_each_fluid_neighbour(
+        nb.positions,
+        &nb.positions[i],
+        #[inline(always)]
+        |j, _, r| {
+            if is_surface(j) {
+                let w = nb.kernel.value(r) * nb.volume(j);
+                sum += normals[j].normal * w;
+                weight += w;
+            }
+        },
+    );
     // the surface delta's share (`reach`) is the liquid's alone; the normal takes the images too
     let reach = weight;
     nb.for_each_image_neighbour(i, |j, _, r, image| {
@@ -314,6 +326,7 @@ pub fn smoothed<const D: usize>(
 /// Third gather: eqs. 33-34 over the surface neighbours of a surface particle, its share of
 /// the surface delta and the force of eq. 36 or 40, less its wall-normal part near a wall
 /// (module doc); zero off the surface.
+#[inline(always)] // into the caller's instruction set (solver/instructions.rs)
 pub fn csf_acceleration<const D: usize>(
     csf: &Csf,
     nb: &Neighbourhood<D>,
@@ -331,16 +344,21 @@ pub fn csf_acceleration<const D: usize>(
         let v_j = nb.volume(j);
         (v_j * (n_j - s_i.curvature_normal).dot(&(x_ij * nb.kernel.gradient_factor(r))), v_j * nb.kernel.value(r))
     };
-    nb.grid.for_each_fluid_neighbour(nb.positions, &nb.positions[i], |j, x_ij, r| {
-        let s_j = &smoothed[j];
-        if s_j.surface {
-            let (k, w) = curvature_terms(j, &x_ij, r, &s_j.curvature_normal);
-            (kappa, shepard) = (kappa + k, shepard + w);
-        }
-        if s_j.reach > 0.0 {
-            delta += normals[j].colour_gradient * (2.0 * nb.volume(j) * nb.kernel.value(r) / s_j.reach);
-        }
-    });
+    nb.grid.for_each_fluid_neighbour(
+        nb.positions,
+        &nb.positions[i],
+        #[inline(always)]
+        |j, x_ij, r| {
+            let s_j = &smoothed[j];
+            if s_j.surface {
+                let (k, w) = curvature_terms(j, &x_ij, r, &s_j.curvature_normal);
+                (kappa, shepard) = (kappa + k, shepard + w);
+            }
+            if s_j.reach > 0.0 {
+                delta += normals[j].colour_gradient * (2.0 * nb.volume(j) * nb.kernel.value(r) / s_j.reach);
+            }
+        },
+    );
     // and over the images of the surface (eq. 88)
     nb.for_each_image_neighbour(i, |j, x_ij, r, image| {
         let s_j = &smoothed[j];
