@@ -47,6 +47,9 @@ struct Options {
     /// The density diffusion's delta in every case (eq. 19; the scenes' 0.1 when absent).
     #[arg(long)]
     delta: Option<f64>,
+    /// The acoustic CFL factor of eq. 60 in every case (the scenes' 0.25 when absent).
+    #[arg(long)]
+    cfl: Option<f64>,
     /// The initial tilt's amplitude, a fraction of the tank length.
     #[arg(long, default_value_t = 0.02)]
     amplitude: f64,
@@ -73,10 +76,13 @@ enum Operator {
     MonaghanCleary,
 }
 
-/// The scene's numerics with the options' forms and delta.
+/// The scene's numerics with the options' forms, delta and CFL factor.
 fn with_numerics(s: &mut Scene, options: &Options) {
     if let Some(delta) = options.delta {
         s.numerics.delta = delta;
+    }
+    if let Some(cfl) = options.cfl {
+        s.numerics.cfl = cfl;
     }
     s.numerics.artificial_viscosity = match options.artificial_viscosity {
         Form::Monaghan => ArtificialViscosity::Monaghan,

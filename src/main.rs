@@ -164,7 +164,8 @@ fn bench_command(
 ) -> Result<(), String> {
     use slosh::run::bench;
     let baseline = baseline.map(bench::load).transpose()?;
-    println!("pair loops on {}", Instructions::choose(selection.vector_code).name());
+    // on stderr, like the run's log: stdout is the markdown table
+    eprintln!("slosh: pair loops on {}", Instructions::choose(selection.vector_code).name());
     let compared = if baseline.is_some() { " speed-up vs baseline |" } else { "" };
     let rule = if baseline.is_some() { " --- |" } else { "" };
     println!(

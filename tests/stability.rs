@@ -183,7 +183,12 @@ fn communication_step_extremes_end_bounded() {
     assert!(b.steps >= 20_000, "every communication step of 1e-7 s is at least one SPH step: {} steps", b.steps);
     let long = free_decay(0.1, 0.5);
     let Outcome::Bounded(b) = bounded_or_refused("communication step 0.1 s", &long) else { panic!("refused") };
-    assert!(b.steps >= 5 * 500, "{} steps", b.steps);
+    // No SPH step may be longer than the CFL step at rest, cfl h / c0 (eq. 60), however long
+    // the communication step.
+    let resolved = long.resolve();
+    let cfl_step = long.numerics.cfl * resolved.smoothing_length / resolved.sound_speed;
+    let fewest = long.output.end_time / cfl_step;
+    assert!(b.steps as f64 >= fewest, "{} steps, fewer than the {fewest:.0} CFL steps at rest", b.steps);
 }
 
 /// The 7.2 mm tank with the CSF, 90 degrees at its no-slip walls, at Bond number rho g L^2 / sigma

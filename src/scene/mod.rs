@@ -400,7 +400,8 @@ impl Default for Numerics {
             // L / 40 of the default tank, between the ladder's L/25 and L/50 (docs/accuracy.md)
             dx: 2.825e-4,
             h_over_dx: 2.0,
-            cfl: 0.25,
+            // half the acoustic limit measured with velocity Verlet (docs/formulation.md eq. 60)
+            cfl: 0.5,
             force_factor: 0.25,
             viscous_factor: 0.125,
             fixed_dt: None,

@@ -45,7 +45,7 @@ pub struct Factors {
 }
 
 impl Limits {
-    /// 0.25 h/(c0 + |u|max), 0.25 sqrt(h/|a|max), 0.125 h^2/nu (with the scene's factors; nu that
+    /// cfl h/(c0 + |u|max), 0.25 sqrt(h/|a|max), 0.125 h^2/nu (with the scene's factors; nu that
     /// of the laminar term's stiffest modes), and 0.25 sqrt(rho h^3 / (2 pi sigma)) with
     /// `sigma_over_rho` when surface tension is on.
     pub fn new(
