@@ -384,7 +384,7 @@ fn extrapolate_walls<const D: usize>(
         .into_par_iter()
         .map(|w| {
             let x_w = &pr.position[w];
-            let gather = instructions.run(
+            let sums = instructions.run(
                 #[inline(always)]
                 || {
                     let mut sums = WallSums::default();
@@ -399,7 +399,7 @@ fn extrapolate_walls<const D: usize>(
                     sums
                 },
             );
-            gather.finish(
+            sums.finish(
                 &frame.body_acceleration(x_w, &SVector::zeros()),
                 &config.eos,
                 config.wall_slip,
