@@ -379,7 +379,8 @@ fn extrapolate_walls<const D: usize>(
     let (kernel, grid, velocities) = (&config.kernel, &scratch.grid, &scratch.velocities);
     // the pairwise force's cohesion the walls do not match (pairwise_force.rs, walls)
     let pressure_offset = config.pairwise.map_or(0.0, |pairwise| pairwise.wall_pressure_offset::<D>(config.dx));
-    let (pr, instructions): (&Particles<D>, _) = (p, config.instructions);
+    let pr: &Particles<D> = p;
+    let instructions = config.instructions;
     (nf..pr.len())
         .into_par_iter()
         .map(|w| {
