@@ -14,6 +14,10 @@
 use nalgebra::SVector;
 use std::ops::Range;
 
+/// Slots a scan filters at a time, on the stack. A run of the stencil's 3 cells holds about
+/// 3 (2h/dx)^D candidates: 24 in 2D and 68 in 3D at h = 1.414 dx, 48 in 2D at 2 dx.
+const SCAN_CHUNK: usize = 32;
+
 #[derive(Clone, Debug)]
 pub struct CellGrid<const D: usize> {
     origin: SVector<f64, D>,
@@ -207,15 +211,32 @@ impl<const D: usize> CellGrid<D> {
         self.key_start[block + run.first] as usize..self.key_start[block + run.last + 1] as usize
     }
 
-    /// Visits the slots within the support of x (already moved to the slots' periodic image).
+    /// Visits the slots within the support of x (already moved to the slots' periodic image),
+    /// in slot order. Per chunk of slots, the distances and the hits' packing run free of
+    /// branches, and only the hits reach `visit`. A branch per candidate is mispredicted once the
+    /// particles leave the lattice: 65 % of the stencil's candidates lie outside the support in
+    /// 2D, 84 % in 3D, in no order a predictor learns. The hits keep their order and their bits.
     #[inline(always)]
     fn scan(&self, slots: Range<usize>, x: &SVector<f64, D>, visit: &mut impl FnMut(usize, SVector<f64, D>, f64)) {
-        for (x_j, &j) in self.sorted_position[slots.clone()].iter().zip(&self.sorted[slots]) {
-            let x_ij = x - x_j;
-            let r2 = x_ij.norm_squared();
-            if r2 < self.support2 {
-                visit(j as usize, x_ij, r2.sqrt());
+        let mut start = slots.start;
+        while start < slots.end {
+            let end = slots.end.min(start + SCAN_CHUNK);
+            let mut r2 = [0.0; SCAN_CHUNK];
+            for (r2, x_j) in r2.iter_mut().zip(&self.sorted_position[start..end]) {
+                *r2 = (x - x_j).norm_squared();
             }
+            let mut hits = [0u32; SCAN_CHUNK];
+            let mut n_hits = 0;
+            for (k, &r2) in r2[..end - start].iter().enumerate() {
+                hits[n_hits] = k as u32;
+                n_hits += usize::from(r2 < self.support2);
+            }
+            for &k in &hits[..n_hits] {
+                let slot = start + k as usize;
+                let x_ij = x - self.sorted_position[slot];
+                visit(self.sorted[slot] as usize, x_ij, r2[k as usize].sqrt());
+            }
+            start = end;
         }
     }
 
