@@ -19,7 +19,7 @@ use clap::Parser;
 use slosh::cosim::analysis;
 use slosh::run::diagnostics::Observer;
 use slosh::scene::{ArtificialViscosity, LaminarOperator, Motion, Scene, SurfaceTensionModel, Switch, WallSlip};
-use slosh::studies::scenes::example_scene;
+use slosh::studies::scenes::{example_scene, viscous_standing_wave};
 use slosh::studies::stability;
 use slosh::studies::validation::sample;
 
@@ -34,7 +34,7 @@ struct Options {
     /// The artificial viscosity's form in every case: eq. 17 or eq. 78 (the scenes' default).
     #[arg(long, value_enum, default_value_t = Form::Reconstructed)]
     artificial_viscosity: Form,
-    /// The laminar term's operator in every case: eq. 50 or eq. 79.
+    /// The laminar term's operator in every case but Lamb's wave (eq. 79 always): eq. 50 or eq. 79.
     #[arg(long, value_enum, default_value_t = Operator::Morris)]
     laminar_operator: Operator,
     /// The millimetre tank's surface tension: its CSF, or none (gravity alone, omega_1 = 50.0
@@ -133,6 +133,9 @@ fn cases(options: &Options) -> Vec<Case> {
     modelled.physics.wall_model = Switch::On;
     let mut side_walls = modelled.clone();
     side_walls.physics.side_walls = Switch::On;
+    // validation 2's wave, whose bulk decay only eq. 79 gives (docs/validation.md 6d)
+    let mut lamb = free_decay(viscous_standing_wave(along, 0.01));
+    lamb.numerics.laminar_operator = LaminarOperator::MonaghanCleary;
     vec![
         Case { name: "metre tank, free-slip".into(), scene: free_decay(metre) },
         Case { name: "same, alpha = 0".into(), scene: free_decay(metre_without_artificial) },
@@ -141,6 +144,7 @@ fn cases(options: &Options) -> Vec<Case> {
         Case { name: "same, no-slip, laminar on, walls resolved".into(), scene: free_decay(no_slip) },
         Case { name: "same, walls modelled (eq. 77)".into(), scene: free_decay(modelled) },
         Case { name: "same, and the 2D side walls (eq. 76, B = 5 mm)".into(), scene: free_decay(side_walls) },
+        Case { name: "Lamb's wave: metre tank, free-slip, 2 nu k^2 / omega = 1 %, eq. 79".into(), scene: lamb },
     ]
 }
 
