@@ -42,6 +42,11 @@ enum Command {
         /// Timed runs per row; the table gives their median.
         #[arg(long, default_value_t = 5)]
         repeats: usize,
+        /// Untimed steps before the timed runs, so that they time the flow as it runs rather than
+        /// the lattice as built, whose branches the CPU predicts well (docs/performance.md,
+        /// change 12).
+        #[arg(long, value_name = "STEPS", default_value_t = 0)]
+        warm_up: u64,
         /// Leave out the 3D tank.
         #[arg(long)]
         only_2d: bool,
@@ -75,12 +80,24 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run { scene, out, threads, end_time } => run_command(&scene, out, threads, end_time),
-        Command::Bench { threads, steps, repeats, only_2d, h_over_dx, terms, save, baseline, no_vector_code } => {
+        Command::Bench {
+            threads,
+            steps,
+            repeats,
+            warm_up,
+            only_2d,
+            h_over_dx,
+            terms,
+            save,
+            baseline,
+            no_vector_code,
+        } => {
             let vector_code = if no_vector_code { VectorCode::Off } else { VectorCode::Auto };
             bench_command(
                 &threads,
                 steps,
                 repeats,
+                warm_up,
                 &slosh::run::bench::Selection { only_2d, h_over_dx, terms, vector_code },
                 save.as_deref(),
                 baseline.as_deref(),
@@ -158,6 +175,7 @@ fn bench_command(
     threads: &[usize],
     steps: u64,
     repeats: usize,
+    warm_up: u64,
     selection: &slosh::run::bench::Selection,
     save: Option<&Path>,
     baseline: Option<&Path>,
@@ -175,7 +193,7 @@ fn bench_command(
     let mut measurements = Vec::new();
     for case in bench::cases(selection) {
         for &t in threads {
-            let m = bench::measure(&case, t, steps, repeats);
+            let m = bench::measure(&case, t, steps, repeats, warm_up);
             let ratio = match (&baseline, baseline.as_ref().and_then(|b| bench::speedup(&m, b))) {
                 (None, _) => String::new(),
                 (Some(_), Some(ratio)) => format!(" {ratio:.3} |"),

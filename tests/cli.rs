@@ -94,7 +94,8 @@ fn an_invalid_scene_is_refused_naming_the_field() {
 }
 
 /// Issue 15, item 6: `slosh bench --save FILE` keeps a run, `--baseline FILE` prints each row's
-/// speed-up against it, and a baseline that cannot be read fails before any case runs.
+/// speed-up against it (only against a row with the same warm-up), and a baseline that cannot
+/// be read fails before any case runs.
 #[test]
 fn bench_saves_a_run_and_compares_a_later_one_with_it() {
     let out = out_dir("bench");
@@ -111,6 +112,12 @@ fn bench_saves_a_run_and_compares_a_later_one_with_it() {
     let row = table.lines().nth(2).unwrap();
     let ratio: f64 = row.trim_end_matches(" |").rsplit("| ").next().unwrap().parse().unwrap();
     assert!(ratio > 0.0 && ratio.is_finite(), "{row}");
+    // timed after untimed steps, a row is not the lattice's of the baseline
+    let warmed = slosh().args(quick).args(["--warm-up", "2", "--baseline", saved.to_str().unwrap()]).output().unwrap();
+    assert!(warmed.status.success(), "{}", String::from_utf8_lossy(&warmed.stderr));
+    let warmed_table = String::from_utf8_lossy(&warmed.stdout);
+    let warmed_row = warmed_table.lines().nth(2).unwrap();
+    assert!(warmed_row.ends_with("| not in the baseline |"), "{warmed_row}");
     let missing = slosh().args(quick).args(["--baseline", out.join("none.toml").to_str().unwrap()]).output().unwrap();
     assert!(!missing.status.success() && missing.stdout.is_empty());
     assert!(String::from_utf8_lossy(&missing.stderr).contains("none.toml"));

@@ -5,6 +5,7 @@
 use crate::run::simulation::Simulation;
 use crate::run::standalone::prescribed;
 use crate::scene::{ArtificialViscosity, DensityDiffusion, Motion, Scene, Switch, VectorCode};
+use crate::solver::frame::KinematicsAt;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::time::Instant;
@@ -127,6 +128,9 @@ pub struct Measurement {
     pub fluid: usize,
     pub walls: usize,
     pub steps: u64,
+    /// Untimed steps before the timed runs (`slosh bench --warm-up`; 0 in runs saved before it).
+    #[serde(default)]
+    pub warm_up_steps: u64,
     /// Median wall time of one step [s].
     pub seconds_per_step: f64,
     /// Pair visits within the support in one step, all passes together.
@@ -164,27 +168,39 @@ pub fn load(path: &Path) -> Result<Vec<Measurement>, String> {
     toml::from_str::<Saved>(&text).map(|s| s.measurement).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// The baseline's time per step over this measurement's, for the same case and thread count
-/// (above 1: faster than the baseline); None when the baseline has no such row.
+/// The baseline's time per step over this measurement's, for the same case, thread count and
+/// warm-up (above 1: faster than the baseline); None when the baseline has no such row.
 pub fn speedup(measurement: &Measurement, baseline: &[Measurement]) -> Option<f64> {
     baseline
         .iter()
-        .find(|b| b.case == measurement.case && b.threads == measurement.threads)
+        .find(|b| {
+            b.case == measurement.case
+                && b.threads == measurement.threads
+                && b.warm_up_steps == measurement.warm_up_steps
+        })
         .map(|b| b.seconds_per_step / measurement.seconds_per_step)
 }
 
-fn run_steps(scene: &Scene, steps: u64, repeats: usize) -> (usize, usize, Vec<f64>, usize, f64) {
+/// Advances `steps` steps of the stable step at the start (a step or two more where it shrinks).
+fn advance_steps(sim: &mut Simulation, kinematics: &KinematicsAt<'_>, steps: u64) {
+    let (t0, (dt, _)) = (sim.time(), sim.stable_dt());
+    sim.advance_to(t0 + dt * steps as f64, kinematics).expect("benchmark steps stay stable");
+}
+
+fn run_steps(scene: &Scene, steps: u64, repeats: usize, warm_up: u64) -> (usize, usize, Vec<f64>, usize, f64) {
     let kinematics = prescribed(scene);
     let mut sim = Simulation::new(scene, kinematics(0.0)).expect("benchmark scene starts");
+    if warm_up > 0 {
+        advance_steps(&mut sim, &kinematics, warm_up);
+    }
     let (fluid_all, fluid_fluid, wall_fluid) = sim.interaction_counts();
     let (fluid, walls) = sim.particle_count();
     let bytes = sim.memory_bytes() as f64 / (fluid + walls) as f64;
     let mut times = Vec::new();
     for _ in 0..repeats {
         let start = Instant::now();
-        let (t0, steps0) = (sim.time(), sim.steps());
-        let (dt, _) = sim.stable_dt();
-        sim.advance_to(t0 + dt * steps as f64, &kinematics).expect("benchmark steps stay stable");
+        let steps0 = sim.steps();
+        advance_steps(&mut sim, &kinematics, steps);
         // The time step shrinks as the column collapses, so landing on the end takes a step or
         // two more than asked: divide by the steps taken.
         times.push(start.elapsed().as_secs_f64() / (sim.steps() - steps0) as f64);
@@ -192,11 +208,12 @@ fn run_steps(scene: &Scene, steps: u64, repeats: usize) -> (usize, usize, Vec<f6
     (fluid, walls, times, 2 * fluid_all + fluid_fluid + wall_fluid, bytes)
 }
 
-/// Times `steps` steps `repeats` times for each thread count and case.
-pub fn measure(case: &Case, threads: usize, steps: u64, repeats: usize) -> Measurement {
+/// Times `steps` steps `repeats` times for the case on `threads` threads, after `warm_up`
+/// untimed steps.
+pub fn measure(case: &Case, threads: usize, steps: u64, repeats: usize, warm_up: u64) -> Measurement {
     let mut scene = case.scene.clone();
     scene.numerics.threads = threads;
-    let (fluid, walls, mut times, interactions, bytes) = run_steps(&scene, steps, repeats);
+    let (fluid, walls, mut times, interactions, bytes) = run_steps(&scene, steps, repeats, warm_up);
     times.sort_by(f64::total_cmp);
     Measurement {
         case: case.name.clone(),
@@ -204,6 +221,7 @@ pub fn measure(case: &Case, threads: usize, steps: u64, repeats: usize) -> Measu
         fluid,
         walls,
         steps,
+        warm_up_steps: warm_up,
         seconds_per_step: times[times.len() / 2],
         interactions_per_step: interactions,
         bytes_per_particle: bytes,
@@ -221,6 +239,7 @@ mod tests {
             fluid: 100,
             walls: 50,
             steps: 20,
+            warm_up_steps: 0,
             seconds_per_step,
             interactions_per_step: 4000,
             bytes_per_particle: 400.0,
@@ -237,5 +256,7 @@ mod tests {
         assert_eq!(speedup(&row("dam break", 2, 5e-4), &baseline), Some(2.0));
         assert_eq!(speedup(&row("dam break", 4, 5e-4), &baseline), None);
         assert_eq!(speedup(&row("3D tank", 1, 5e-4), &baseline), None);
+        let warmed = Measurement { warm_up_steps: 100, ..row("dam break", 2, 5e-4) };
+        assert_eq!(speedup(&warmed, &baseline), None, "a run after a warm-up is not the lattice's");
     }
 }
