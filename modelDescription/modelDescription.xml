@@ -59,7 +59,7 @@
     <!-- 12 --><ScalarVariable name="fluid.mach_factor" valueReference="9" description="c0 over the largest expected liquid speed (Mach rule)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" start="10"/>
     </ScalarVariable>
-    <!-- 13 --><ScalarVariable name="numerics.resolution" valueReference="33" description="a preset for the speed-accuracy trade, measured on the 2D millimetre tank (docs/accuracy.md): 0 draft, 25 particles along the tank (first-mode frequency -2.7 %, surge force +0.9 %, 3-6 s of wall time per simulated second on two cores); 1 standard, 50 (-0.7 %, +0.2 %, 18-36 s); 2 fine, 100 (-0.1 %, +0.1 %, 146-216 s); 3 custom, numerics.dx as set (the default tank's L/40: -1.3 %, +0.3 %)" causality="parameter" variability="fixed" initial="exact">
+    <!-- 13 --><ScalarVariable name="numerics.resolution" valueReference="33" description="a preset for the speed-accuracy trade, measured on the 2D millimetre tank (docs/accuracy.md): 0 draft, 25 particles along the tank (first-mode frequency -2.7 %, surge force +0.9 %, 2-4 s of wall time per simulated second on two cores); 1 standard, 50 (-0.7 %, +0.2 %, 12-24 s); 2 fine, 100 (-0.1 %, +0.1 %, 106-157 s); 3 custom, numerics.dx as set (the default tank's L/40: -1.3 %, +0.3 %)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="3"/>
     </ScalarVariable>
     <!-- 14 --><ScalarVariable name="numerics.dx" valueReference="10" description="initial particle spacing (numerics.resolution = custom; a preset sets it to tank.length / its particles along the tank)" causality="parameter" variability="fixed" initial="exact">

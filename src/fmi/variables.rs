@@ -309,7 +309,7 @@ pub static VARIABLES: &[Variable] = &[
         "numerics.resolution",
         33,
         4,
-        "a preset for the speed-accuracy trade, measured on the 2D millimetre tank (docs/accuracy.md): 0 draft, 25 particles along the tank (first-mode frequency -2.7 %, surge force +0.9 %, 3-6 s of wall time per simulated second on two cores); 1 standard, 50 (-0.7 %, +0.2 %, 18-36 s); 2 fine, 100 (-0.1 %, +0.1 %, 146-216 s); 3 custom, numerics.dx as set (the default tank's L/40: -1.3 %, +0.3 %)",
+        "a preset for the speed-accuracy trade, measured on the 2D millimetre tank (docs/accuracy.md): 0 draft, 25 particles along the tank (first-mode frequency -2.7 %, surge force +0.9 %, 2-4 s of wall time per simulated second on two cores); 1 standard, 50 (-0.7 %, +0.2 %, 12-24 s); 2 fine, 100 (-0.1 %, +0.1 %, 106-157 s); 3 custom, numerics.dx as set (the default tank's L/40: -1.3 %, +0.3 %)",
         choice!(
             [Resolution::Draft, Resolution::Standard, Resolution::Fine, Resolution::Custom],
             scene.numerics.resolution

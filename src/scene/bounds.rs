@@ -52,6 +52,7 @@ pub const BOUNDS: &[(&str, Bound)] = &[
     ("numerics.cfl", closed(1e-3, 1.0)),
     ("numerics.force_factor", closed(1e-3, 1.0)),
     ("numerics.viscous_factor", closed(1e-3, 0.5)),
+    ("numerics.capillary_factor", closed(1e-3, 1.0)),
     ("numerics.fixed_dt", POSITIVE),
     ("numerics.newmark_gamma", closed(0.5, 1.0)),
     ("numerics.newmark_beta", closed(0.0, 0.5)),

@@ -118,6 +118,8 @@ pub struct Numerics {
     pub cfl: f64,
     pub force_factor: f64,
     pub viscous_factor: f64,
+    /// The capillary step limit's factor (eq. 60).
+    pub capillary_factor: f64,
     /// A fixed time step instead of the adaptive one (convergence studies).
     pub fixed_dt: Option<f64>,
     pub newmark_gamma: f64,
@@ -400,10 +402,14 @@ impl Default for Numerics {
             // L / 40 of the default tank, between the ladder's L/25 and L/50 (docs/accuracy.md)
             dx: 2.825e-4,
             h_over_dx: 2.0,
-            // half the acoustic limit measured with velocity Verlet (docs/formulation.md eq. 60)
-            cfl: 0.5,
+            // about half the acoustic limit measured with velocity Verlet, 1.4-1.5 on the default
+            // tank (docs/stability.md, the time step)
+            cfl: 0.75,
             force_factor: 0.25,
             viscous_factor: 0.125,
+            // Brackbill et al.'s dt < sqrt(rho dx^3 / (2 pi sigma)) at h = 2 dx is 0.354; the
+            // droplet's mode 2 runs bounded to 1 (docs/stability.md, the time step)
+            capillary_factor: 0.35,
             fixed_dt: None,
             newmark_gamma: 0.5,
             newmark_beta: 0.0,

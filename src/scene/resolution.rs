@@ -32,16 +32,17 @@ pub struct Rung {
 /// docs/accuracy.md, "Millimetre tank, 2D": L/25, L/50, L/100. The errors are the ladder's of
 /// 2026-12-21 (the default numerics since: eq. 78's artificial viscosity, eq. 88's mirrors at
 /// 90 deg); the wall times are the quiet machine's of the ladder before eq. 78, taken at the
-/// former CFL factor 0.25 and divided by the steps' ratio at today's 0.5 (2 at L/25 and L/50;
-/// 1.65 at L/100, where the capillary limit of eq. 60 binds first).
+/// former CFL factor 0.25 and divided by the steps' ratio at 0.5 (2 at L/25 and L/50; 1.65 at
+/// L/100, where the capillary limit of eq. 60 bound first) and again by that from 0.5 to
+/// today's 0.75 with the capillary factor 0.35 (1.57, 1.50, 1.38).
 pub const LADDER: [Rung; 3] = [
-    Rung { particles_along: 25.0, frequency_error: -0.02709, force_error: 0.00853, wall_time_per_second: (3.2, 6.4) },
-    Rung { particles_along: 50.0, frequency_error: -0.00747, force_error: 0.00177, wall_time_per_second: (18.0, 36.0) },
+    Rung { particles_along: 25.0, frequency_error: -0.02709, force_error: 0.00853, wall_time_per_second: (2.0, 4.1) },
+    Rung { particles_along: 50.0, frequency_error: -0.00747, force_error: 0.00177, wall_time_per_second: (12.0, 24.0) },
     Rung {
         particles_along: 100.0,
         frequency_error: -0.00100,
         force_error: 0.00122,
-        wall_time_per_second: (146.0, 216.0),
+        wall_time_per_second: (106.0, 157.0),
     },
 ];
 

@@ -109,6 +109,7 @@ impl Scene {
         self.check("numerics.cfl", n.cfl)?;
         self.check("numerics.force_factor", n.force_factor)?;
         self.check("numerics.viscous_factor", n.viscous_factor)?;
+        self.check("numerics.capillary_factor", n.capillary_factor)?;
         if let Some(dt) = n.fixed_dt {
             self.check("numerics.fixed_dt", dt)?;
         }

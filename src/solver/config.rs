@@ -78,7 +78,12 @@ impl<const D: usize> Config<D> {
             kernel: WendlandC2::new(h),
             eos: Tait::new(scene.fluid.density, c0),
             newmark: Newmark { gamma: n.newmark_gamma, beta: n.newmark_beta },
-            factors: Factors { cfl: n.cfl, force: n.force_factor, viscous: n.viscous_factor },
+            factors: Factors {
+                cfl: n.cfl,
+                force: n.force_factor,
+                viscous: n.viscous_factor,
+                capillary: n.capillary_factor,
+            },
             h,
             dx: n.dx,
             nu: scene.fluid.viscosity,

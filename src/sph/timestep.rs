@@ -42,11 +42,12 @@ pub struct Factors {
     pub cfl: f64,
     pub force: f64,
     pub viscous: f64,
+    pub capillary: f64,
 }
 
 impl Limits {
-    /// cfl h/(c0 + |u|max), 0.25 sqrt(h/|a|max), 0.125 h^2/nu (with the scene's factors; nu that
-    /// of the laminar term's stiffest modes), and 0.25 sqrt(rho h^3 / (2 pi sigma)) with
+    /// cfl h/(c0 + |u|max), force sqrt(h/|a|max), viscous h^2/nu (the scene's factors; nu that
+    /// of the laminar term's stiffest modes), and capillary sqrt(rho h^3 / (2 pi sigma)) with
     /// `sigma_over_rho` when surface tension is on.
     pub fn new(
         factors: &Factors,
@@ -62,8 +63,8 @@ impl Limits {
             Some(nu) if nu > 0.0 => factors.viscous * h * h / nu,
             _ => f64::INFINITY,
         };
-        let capillary =
-            sigma_over_rho.map_or(f64::INFINITY, |s| 0.25 * (h.powi(3) / (2.0 * std::f64::consts::PI * s)).sqrt());
+        let capillary = sigma_over_rho
+            .map_or(f64::INFINITY, |s| factors.capillary * (h.powi(3) / (2.0 * std::f64::consts::PI * s)).sqrt());
         Self { cfl: factors.cfl * h / (c0 + max_speed), force, viscous, capillary }
     }
 
@@ -99,7 +100,7 @@ mod tests {
 
     #[test]
     fn the_smallest_limit_wins_and_is_named() {
-        let f = Factors { cfl: 0.25, force: 0.25, viscous: 0.125 };
+        let f = Factors { cfl: 0.25, force: 0.25, viscous: 0.125, capillary: 0.25 };
         let l = Limits::new(&f, 1e-3, 10.0, 0.0, 9.81, Some(1e-6), None);
         assert_eq!(l.smallest(), (l.cfl, Limit::Cfl));
         assert!((l.cfl - 2.5e-5).abs() < 1e-18);
