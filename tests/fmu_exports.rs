@@ -106,8 +106,16 @@ impl Fmu {
 
     /// A coarse default tank (162 fluid particles), initialised at t = 0 with a_x = `a_x`.
     fn initialised(a_x: f64) -> Self {
+        Self::initialised_with(&[], a_x)
+    }
+
+    /// As `initialised`, with the Real `parameters` set first.
+    fn initialised_with(parameters: &[(&str, f64)], a_x: f64) -> Self {
         let fmu = Self::new();
         assert_eq!(fmu.set_real("numerics.dx", 4e-4), fmi2OK);
+        for &(name, value) in parameters {
+            assert_eq!(fmu.set_real(name, value), fmi2OK, "{name}");
+        }
         // SAFETY: a live instance.
         unsafe {
             assert_eq!(fmi2SetupExperiment(fmu.c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
@@ -478,6 +486,35 @@ fn rotation_inputs_turn_the_tank_about_the_pivot() {
 
 /// numerics.resolution = 0 (draft) sets dx = tank.length / 25 at initialisation, which
 /// numerics.dx then reads back, and the solver log names the preset.
+/// `numerics.cfl` and `numerics.capillary_factor` set their limits of eq. 60 (Brackbill et al.
+/// 1992 for the capillary one): no internal step exceeds the limit, and a communication step
+/// takes as many as the limit asks, and at most the two of its landing more.
+#[test]
+fn the_step_factors_set_the_internal_step() {
+    let c0 = 2.5;
+    let capillary = |fmu: &Fmu, h: f64| {
+        let (rho, sigma) = (fmu.get_real("fluid.density"), fmu.get_real("surface_tension.sigma"));
+        (rho * h.powi(3) / (2.0 * std::f64::consts::PI * sigma)).sqrt()
+    };
+    for (name, factor) in [("numerics.cfl", 0.25), ("numerics.capillary_factor", 0.05)] {
+        let fmu = Fmu::initialised_with(&[("fluid.sound_speed", c0), (name, factor)], 0.0);
+        let h = fmu.get_real("numerics.h_over_dx") * fmu.get_real("numerics.dx");
+        // the liquid starts settled, so |u|max is a small part of c0
+        let limit = if name == "numerics.cfl" { factor * h / c0 } else { factor * capillary(&fmu, h) };
+        let communication_step = 1e-3;
+        assert_eq!(fmu.step(0.0, communication_step), fmi2OK, "{:?}", fmu.messages());
+        let mut steps = 0;
+        // SAFETY: a one-element array; a live instance.
+        assert_eq!(unsafe { fmi2GetInteger(fmu.c, &vr("solver.steps"), 1, &mut steps) }, fmi2OK);
+        let (dt, fewest) = (fmu.get_real("solver.dt"), communication_step / limit);
+        assert!(dt <= limit, "{name} = {factor}: dt = {dt:e} s, its limit {limit:e} s");
+        assert!(
+            (fewest..=fewest + 2.0).contains(&f64::from(steps)),
+            "{name} = {factor}: {steps} steps, the limit of {limit:e} s asks for {fewest:.2}"
+        );
+    }
+}
+
 #[test]
 fn a_resolution_preset_sets_the_spacing() {
     let fmu = Fmu::new();

@@ -375,6 +375,20 @@ pub static VARIABLES: &[Variable] = &[
             set: Some(|v, x| v.scene.numerics.fixed_dt = (x != 0.0).then_some(x)),
         },
     ),
+    parameter(
+        "numerics.cfl",
+        38,
+        NO_UNIT,
+        "acoustic CFL factor of the time step, cfl h / (c0 + |u|max) (formulation eq. 60; 0.75 is about half the default tank's measured limit of 1.4-1.5, docs/stability.md; a smaller factor takes more steps and moves the sloshing force by parts in 10^4)",
+        real!(scene.numerics.cfl),
+    ),
+    parameter(
+        "numerics.capillary_factor",
+        39,
+        NO_UNIT,
+        "factor of the capillary step limit, capillary_factor sqrt(rho h^3 / (2 pi sigma)) (formulation eq. 60; 0.35 is Brackbill et al.'s limit at h = 2 dx), with surface tension on",
+        real!(scene.numerics.capillary_factor),
+    ),
     parameter("physics.pressure", 15, NO_UNIT, "pressure gradient term", boolean!(scene.physics.pressure)),
     parameter(
         "physics.artificial_viscosity",
@@ -888,6 +902,6 @@ mod tests {
     fn every_parameter_of_the_scene_is_named_back() {
         assert_eq!(name_of_scene_field("tank.length"), Some("tank.length"));
         assert_eq!(name_of_scene_field("motion.amplitude"), Some("motion.free_decay_amplitude"));
-        assert_eq!(name_of_scene_field("numerics.cfl"), None);
+        assert_eq!(name_of_scene_field("numerics.force_factor"), None);
     }
 }
