@@ -47,7 +47,7 @@ struct Options {
     /// The density diffusion's delta in every case (eq. 19; the scenes' 0.1 when absent).
     #[arg(long)]
     delta: Option<f64>,
-    /// The acoustic CFL factor of eq. 60 in every case (the scenes' 0.5 when absent).
+    /// The acoustic CFL factor of eq. 60 in every case (the scenes' default, 0.75, when absent).
     #[arg(long)]
     cfl: Option<f64>,
     /// The initial tilt's amplitude, a fraction of the tank length.
