@@ -82,6 +82,19 @@ impl Terms {
         }
     }
 
+    /// Adds `factor` times each of `other`'s terms.
+    pub fn add_scaled(&mut self, factor: f64, other: &Terms) {
+        self.pressure += factor * other.pressure;
+        self.compression += factor * other.compression;
+        self.artificial_viscosity += factor * other.artificial_viscosity;
+        self.laminar_viscosity += factor * other.laminar_viscosity;
+        self.surface_tension += factor * other.surface_tension;
+        self.tank_motion += factor * other.tank_motion;
+        self.density_diffusion += factor * other.density_diffusion;
+        self.side_walls += factor * other.side_walls;
+        self.wall_model += factor * other.wall_model;
+    }
+
     /// In the order of `named`.
     pub fn sum(&self) -> f64 {
         self.named().iter().map(|(_, work)| work).sum()

@@ -40,20 +40,9 @@ struct Rates<const D: usize> {
     diffusion: f64,
     wall_acceleration: SVector<f64, D>,
     wall_moment: Vector3<f64>,
-    /// u_i . a_i of each momentum term [W/kg], for the energy budget.
-    power: Powers,
-}
-
-/// The power per unit mass of each momentum term on one particle.
-#[derive(Clone, Copy, Debug, Default)]
-struct Powers {
-    pressure: f64,
-    artificial_viscosity: f64,
-    laminar_viscosity: f64,
-    surface_tension: f64,
-    tank_motion: f64,
-    side_walls: f64,
-    wall_model: f64,
+    /// u_i . a_i of each momentum term [W/kg], for the energy budget (compression and
+    /// diffusion stay 0: the drift integrates them).
+    power: Terms,
 }
 
 impl<const D: usize> Default for Rates<D> {
@@ -63,8 +52,37 @@ impl<const D: usize> Default for Rates<D> {
             diffusion: 0.0,
             wall_acceleration: SVector::zeros(),
             wall_moment: Vector3::zeros(),
-            power: Powers::default(),
+            power: Terms::default(),
         }
+    }
+}
+
+/// Liquid particles per partial sum of the loads, the powers and the drift's energies. Fixed, so
+/// that they are summed in the same order, and give the same bits, for any thread count; the
+/// particles' own values are never held all at once.
+const TOTALS_CHUNK: usize = 32;
+
+/// The loads on the tank and the power of each term, summed over a run of liquid particles in
+/// their order.
+#[derive(Clone, Copy, Debug, Default)]
+struct Totals {
+    loads: Loads,
+    power: Terms,
+}
+
+impl Totals {
+    fn add<const D: usize>(&mut self, m: f64, r: &Rates<D>) {
+        self.loads.force -= to_world(&(r.wall_acceleration * m));
+        self.loads.moment += r.wall_moment;
+        self.power.add_scaled(m, &r.power);
+    }
+
+    /// Both runs' sums, this one's first.
+    fn merged(mut self, next: &Totals) -> Self {
+        self.loads.force += next.loads.force;
+        self.loads.moment += next.loads.moment;
+        self.power.add_scaled(1.0, &next.power);
+        self
     }
 }
 
@@ -119,7 +137,8 @@ pub(super) struct Scratch<const D: usize> {
     /// continuity pass reads any neighbour's without asking which kind it is.
     pub(super) predicted_velocity: Vec<SVector<f64, D>>,
     pub(super) continuity_rate: Vec<f64>,
-    /// m dE_internal of each liquid particle over the drift, [by continuity, by diffusion].
+    /// m dE_internal over the drift, [by continuity, by diffusion], of each run of
+    /// `TOTALS_CHUNK` liquid particles.
     pub(super) drift_energy: Vec<[f64; 2]>,
     pub(super) renormalised: Vec<Renormalised<D>>,
     pub(super) walls: Vec<WallState<D>>,
@@ -130,7 +149,8 @@ pub(super) struct Scratch<const D: usize> {
     neighbours: Vec<Neighbour<D>>,
     /// The CSF gathers; empty when no CSF model is on.
     pub(super) csf: surface_tension::Buffers<D>,
-    rates: Vec<Rates<D>>,
+    /// The loads and powers of each run of `TOTALS_CHUNK` liquid particles.
+    partials: Vec<Totals>,
 }
 
 impl<const D: usize> Scratch<D> {
@@ -144,7 +164,7 @@ impl<const D: usize> Scratch<D> {
             velocities: particles.velocity.clone(),
             predicted_velocity: vec![SVector::zeros(); n],
             continuity_rate: vec![0.0; nf],
-            drift_energy: vec![[0.0; 2]; nf],
+            drift_energy: Vec::with_capacity(nf.div_ceil(TOTALS_CHUNK)),
             renormalised: vec![Renormalised::default(); nf],
             walls: Vec::with_capacity(n - nf),
             divergence_free_gradients: if config.reconstructed_viscosity {
@@ -163,7 +183,7 @@ impl<const D: usize> Scratch<D> {
             } else {
                 surface_tension::Buffers::default()
             },
-            rates: vec![Rates::default(); nf],
+            partials: Vec::with_capacity(nf.div_ceil(TOTALS_CHUNK)),
         }
     }
 
@@ -181,7 +201,7 @@ impl<const D: usize> Scratch<D> {
             + bytes(&self.wall_normals)
             + bytes(&self.neighbours)
             + self.csf.memory_bytes()
-            + bytes(&self.rates)
+            + bytes(&self.partials)
     }
 }
 
@@ -252,6 +272,7 @@ pub(super) fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, sc
     let energy_rates = rates.clone().zip(p.density[..nf].par_iter().zip(p.mass[..nf].par_iter()));
     energy_rates
         .map(|((c, (d, d_prev)), (rho, m))| drift_energy(&eos, *rho, *m, dt * c, dt * (1.5 * d - 0.5 * d_prev)))
+        .fold_chunks(TOTALS_CHUNK, || [0.0; 2], |sum, e| [sum[0] + e[0], sum[1] + e[1]])
         .collect_into_vec(&mut scratch.drift_energy);
     let (compression, diffusion) = scratch.drift_energy.iter().fold((0.0, 0.0), |(c, d), e| (c + e[0], d + e[1]));
     state.budget.add_drift(compression, diffusion);
@@ -336,33 +357,24 @@ pub(super) fn evaluate<const D: usize>(
     if let Some(csf) = &config.csf {
         surface_tension_pass(config, csf, p, scratch);
     }
-    let mut rates = std::mem::take(&mut scratch.rates);
+    let mut partials = std::mem::take(&mut scratch.partials);
     let scratch_view: &Scratch<D> = scratch;
     let instructions = config.instructions;
-    rates.par_iter_mut().enumerate().for_each(|(i, out)| {
-        *out = instructions.run(
-            #[inline(always)]
-            || fluid_rates(config, &frame, p, scratch_view, i),
-        )
-    });
-    scratch.rates = rates;
-
-    let mut loads = Loads::default();
-    let mut power = Terms::default();
-    for (i, r) in scratch.rates.iter().enumerate() {
-        state.acceleration[i] = r.acceleration;
-        state.diffusion[i] = r.diffusion;
-        let m = state.particles.mass[i];
-        loads.force -= to_world(&(r.wall_acceleration * m));
-        loads.moment += r.wall_moment;
-        power.pressure += m * r.power.pressure;
-        power.artificial_viscosity += m * r.power.artificial_viscosity;
-        power.laminar_viscosity += m * r.power.laminar_viscosity;
-        power.surface_tension += m * r.power.surface_tension;
-        power.tank_motion += m * r.power.tank_motion;
-        power.side_walls += m * r.power.side_walls;
-        power.wall_model += m * r.power.wall_model;
-    }
+    let outputs = state.acceleration.par_iter_mut().zip(state.diffusion.par_iter_mut()).enumerate();
+    outputs
+        .fold_chunks(TOTALS_CHUNK, Totals::default, |mut totals, (i, (a, d))| {
+            let r = instructions.run(
+                #[inline(always)]
+                || fluid_rates(config, &frame, p, scratch_view, i),
+            );
+            *a = r.acceleration;
+            *d = r.diffusion;
+            totals.add(p.mass[i], &r);
+            totals
+        })
+        .collect_into_vec(&mut partials);
+    let Totals { loads, power } = partials.iter().fold(Totals::default(), Totals::merged);
+    scratch.partials = partials;
     state.loads = loads;
     state.kinematics = *kinematics;
     power
