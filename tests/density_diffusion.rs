@@ -7,12 +7,29 @@
 use nalgebra::{Matrix2, Vector2};
 use slosh::scene::DensityDiffusion;
 use slosh::sph::continuity;
+use slosh::sph::eos::Tait;
 use slosh::sph::kernel::WendlandC2;
 use slosh::sph::renormalisation::{self, Renormalised, Sums};
 use slosh::sph::viscosity;
 
 const N: i64 = 25;
 const DX: f64 = 1e-3;
+const RHO0: f64 = 1000.0;
+/// Low enough that the column's density departs from a linear profile: g H / c0^2 = 0.06 over
+/// the lattice's height H.
+const C0: f64 = 2.0;
+const G: Vector2<f64> = Vector2::new(0.0, -9.81);
+
+fn water() -> Tait {
+    Tait::new(RHO0, C0)
+}
+
+/// The density at `depth` in a Tait liquid at rest under gravity: dp/dz = -rho g with
+/// dp/drho = c0^2 (rho/rho0)^(gamma - 1) gives rho = rho0 (1 + (gamma - 1) g depth / c0^2)^(1/(gamma - 1)).
+fn column_at_rest(depth: f64) -> f64 {
+    let n = Tait::GAMMA - 1.0;
+    RHO0 * (1.0 + n * 9.81 * depth / (C0 * C0)).powf(1.0 / n)
+}
 
 struct Lattice {
     x: Vec<Vector2<f64>>,
@@ -61,19 +78,22 @@ impl Lattice {
         renormalisation::velocity_gradient(&sums, &renormalisation::finish(&sums).l)
     }
 
-    /// D_i of eq. 19 (Antuono's form) at particle i.
+    /// The density gradient that `mode` corrects for at particle k: the renormalised one, or
+    /// the hydrostatic one under gravity (eq. 89).
+    fn corrected_gradient(&self, k: usize, mode: DensityDiffusion) -> Vector2<f64> {
+        match mode {
+            DensityDiffusion::Hydrostatic => continuity::hydrostatic_gradient(&water(), self.rho[k], &G),
+            _ => self.renormalised(k).density_gradient,
+        }
+    }
+
+    /// D_i of eq. 19 at particle i.
     fn diffusion(&self, i: usize, mode: DensityDiffusion) -> f64 {
-        let grad_i = self.renormalised(i).density_gradient;
+        let grad_i = self.corrected_gradient(i, mode);
         self.neighbours(i)
             .map(|(j, x_ij, r)| {
-                let psi = continuity::psi(
-                    mode,
-                    self.rho[i],
-                    self.rho[j],
-                    &grad_i,
-                    &self.renormalised(j).density_gradient,
-                    &x_ij,
-                );
+                let psi =
+                    continuity::psi(mode, self.rho[i], self.rho[j], &grad_i, &self.corrected_gradient(j, mode), &x_ij);
                 continuity::diffusion_pair(psi, self.kernel.gradient_factor(r), self.volume)
             })
             .sum()
@@ -109,12 +129,31 @@ fn renormalised_diffusion_vanishes_for_a_linear_field() {
 }
 
 #[test]
+fn hydrostatic_diffusion_vanishes_for_a_column_at_rest() {
+    // The Tait column at rest, p = rho0 g (H - y), whose density is not linear in y (Fourtakas et
+    // al. 2019 take it linear; eq. 89 takes the gradient at each particle's density).
+    let height = (N - 1) as f64 * DX;
+    let lat = lattice(|x| column_at_rest(height - x.y));
+    let top = (N * N - N / 2 - 1) as usize;
+    let plain = lat.diffusion(top, DensityDiffusion::Plain);
+    // Every particle, the top rows' truncated supports (the free surface) and the bottom rows'
+    // (beside a floor, where the diffusion has no wall neighbours) included. Eq. 89's gradients
+    // leave a trapezoid's third-order remainder: at most 7e-5 of the plain term at the surface
+    // (measured). The gradient taken at rho0 for every particle, as Fourtakas et al. linearise
+    // it, leaves 0.22 of it at the bottom row.
+    for i in 0..lat.x.len() {
+        let d = lat.diffusion(i, DensityDiffusion::Hydrostatic);
+        assert!(d.abs() < 1e-3 * plain.abs(), "D = {d} at {:?} against the plain {plain}", lat.x[i]);
+    }
+}
+
+#[test]
 fn diffusion_damps_a_density_bump() {
     let centre = Vector2::new(12.0 * DX, 12.0 * DX);
     let lat = lattice(|x| 1000.0 + 5.0 * (-(x - centre).norm_squared() / (3.0 * DX).powi(2)).exp());
     let interior: Vec<usize> = lat.interior().collect();
     let peak = interior.iter().copied().find(|&i| (lat.x[i] - centre).norm() < 1e-12).unwrap();
-    for mode in [DensityDiffusion::Renormalised, DensityDiffusion::Plain] {
+    for mode in [DensityDiffusion::Renormalised, DensityDiffusion::Plain, DensityDiffusion::Hydrostatic] {
         assert!(lat.diffusion(peak, mode) < 0.0, "{mode:?} must lower the peak");
         let variance_rate: f64 = interior.iter().map(|&i| (lat.rho[i] - 1000.0) * lat.diffusion(i, mode)).sum();
         assert!(variance_rate < 0.0, "{mode:?} must shrink the bump's variance");

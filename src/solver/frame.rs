@@ -182,6 +182,12 @@ impl<const D: usize> TankFrame<D> {
         self.gravity
     }
 
+    /// g - a: the body acceleration a liquid at rest in the tank stands in, less the turning's
+    /// terms, which vary from point to point.
+    pub fn uniform_body_acceleration(&self) -> SVector<f64, D> {
+        self.gravity - self.translation
+    }
+
     /// The fictitious acceleration of the moving frame at a particle: -a, and when the tank
     /// turns the Euler, centrifugal and Coriolis terms (eq. 82).
     #[inline]

@@ -91,7 +91,8 @@ impl Totals {
 #[derive(Clone, Copy, Debug)]
 struct Neighbour<const D: usize> {
     velocity: SVector<f64, D>,
-    /// The renormalised density gradient (zero for walls and without renormalisation).
+    /// The density gradient the diffusion corrects for: the renormalised one, the hydrostatic
+    /// one (eq. 89), or zero (walls, and the plain diffusion).
     density_gradient: SVector<f64, D>,
     mass: f64,
     density: f64,
@@ -101,11 +102,20 @@ struct Neighbour<const D: usize> {
 }
 
 impl<const D: usize> Neighbour<D> {
-    fn of(p: &Particles<D>, velocities: &[SVector<f64, D>], j: usize) -> Self {
+    /// Neighbour j, with the hydrostatic density gradient under `hydrostatic`, the body
+    /// acceleration, when it is given (eq. 89); with none, zero until the renormalisation (if
+    /// any) fills it in.
+    fn of(
+        p: &Particles<D>,
+        velocities: &[SVector<f64, D>],
+        eos: &Tait,
+        hydrostatic: Option<&SVector<f64, D>>,
+        j: usize,
+    ) -> Self {
         let rho = p.density[j];
         Self {
             velocity: velocities[j],
-            density_gradient: SVector::zeros(),
+            density_gradient: hydrostatic.map_or(SVector::zeros(), |g| continuity::hydrostatic_gradient(eos, rho, g)),
             mass: p.mass[j],
             density: rho,
             volume: p.volume(j),
@@ -350,7 +360,10 @@ pub(super) fn evaluate<const D: usize>(
     extrapolate_walls(config, &frame, p, scratch);
     let p: &Particles<D> = p;
     let velocities = &scratch.velocities;
-    scratch.neighbours.par_iter_mut().enumerate().for_each(|(j, n)| *n = Neighbour::of(p, velocities, j));
+    let hydrostatic =
+        (config.density_diffusion == DensityDiffusion::Hydrostatic).then(|| frame.uniform_body_acceleration());
+    let neighbours = scratch.neighbours.par_iter_mut().enumerate();
+    neighbours.for_each(|(j, n)| *n = Neighbour::of(p, velocities, &eos, hydrostatic.as_ref(), j));
     if config.renormalises() {
         renormalise(config, p, scratch);
     }
@@ -501,11 +514,10 @@ fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &m
             .zip(normals.par_iter_mut())
             .for_each(|(((i, out), g), n)| finish(i, out, Some(g), Some(n))),
     }
-    scratch
-        .neighbours
-        .par_iter_mut()
-        .zip(scratch.renormalised.par_iter())
-        .for_each(|(n, r)| n.density_gradient = r.density_gradient);
+    if config.density_diffusion == DensityDiffusion::Renormalised {
+        let gradients = scratch.neighbours.par_iter_mut().zip(scratch.renormalised.par_iter());
+        gradients.for_each(|(n, r)| n.density_gradient = r.density_gradient);
+    }
 }
 
 /// The three CSF gathers into `scratch.csf.acceleration`; the first is the renormalisation's

@@ -3,6 +3,7 @@
 //!
 //! Convention throughout: x_ij = x_i - x_j, u_ij = u_i - u_j, grad W = grad_i W_ij = F(r) x_ij.
 
+use crate::sph::eos::Tait;
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
@@ -15,6 +16,9 @@ pub enum DensityDiffusion {
     Plain,
     /// Antuono et al. (2010, 2012): psi_ij with the renormalised density gradients.
     Renormalised,
+    /// Fourtakas et al. (2019), linearised (eq. 89): psi_ij with the hydrostatic density
+    /// gradient in place of the renormalised ones, so no renormalisation pass runs.
+    Hydrostatic,
 }
 
 /// Eq. 18, first term: m_j u_ij . grad_i W_ij.
@@ -23,8 +27,9 @@ pub fn velocity_divergence<const D: usize>(m_j: f64, u_ij: &SVector<f64, D>, gra
     m_j * u_ij.dot(grad_w)
 }
 
-/// psi_ij = (rho_j - rho_i) - 1/2 (<grad rho>_i^L + <grad rho>_j^L) . x_ji; the plain
-/// (Molteni-Colagrossi) form drops the gradient correction.
+/// psi_ij = (rho_j - rho_i) - 1/2 (<grad rho>_i^L + <grad rho>_j^L) . x_ji (eq. 20); the plain
+/// (Molteni-Colagrossi) form drops the gradient correction, and the hydrostatic one (eq. 89)
+/// takes `hydrostatic_gradient` as both gradients.
 #[inline]
 pub fn psi<const D: usize>(
     mode: DensityDiffusion,
@@ -37,8 +42,17 @@ pub fn psi<const D: usize>(
     match mode {
         DensityDiffusion::Off => 0.0,
         DensityDiffusion::Plain => rho_j - rho_i,
-        DensityDiffusion::Renormalised => (rho_j - rho_i) + 0.5 * (grad_rho_i + grad_rho_j).dot(x_ij),
+        DensityDiffusion::Renormalised | DensityDiffusion::Hydrostatic => {
+            (rho_j - rho_i) + 0.5 * (grad_rho_i + grad_rho_j).dot(x_ij)
+        }
     }
+}
+
+/// Eq. 89: the density gradient of the liquid at rest under the body acceleration `g`, at the
+/// density rho: grad p = rho g and dp/drho = c0^2 (rho/rho0)^(gamma - 1) (Tait, eq. 22).
+#[inline]
+pub fn hydrostatic_gradient<const D: usize>(eos: &Tait, rho: f64, g: &SVector<f64, D>) -> SVector<f64, D> {
+    g * (eos.rho0 / (eos.c0 * eos.c0) * (eos.rho0 / rho).powi(Tait::GAMMA as i32 - 2))
 }
 
 /// One pair of D_i = 2 sum_j psi_ij (x_ji . grad_i W_ij)/|x_ij|^2 V_j. With grad W = F x_ij,
