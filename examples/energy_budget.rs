@@ -7,6 +7,7 @@
 //!     cargo run --release --example energy_budget -- --along 40 --only 3,5 [--amplitude 0.01]
 //!     cargo run --release --example energy_budget -- --along 25 --artificial-viscosity reconstructed --laminar-operator monaghan-cleary
 //!     cargo run --release --example energy_budget -- --along 25 --artificial-viscosity reconstructed --laminar-operator monaghan-cleary --surface-tension none [--delta 0.03]
+//!     cargo run --release --example energy_budget -- --along 40 --only 1,3 --density-diffusion hydrostatic
 //!
 //! The damping ratio of a term is zeta = -W / (2 omega_1 int E_s dt), since a mode that decays as
 //! exp(-zeta omega t) loses 2 zeta omega E_s per unit time, with the mode's energy
@@ -18,7 +19,9 @@
 use clap::Parser;
 use slosh::cosim::analysis;
 use slosh::run::diagnostics::Observer;
-use slosh::scene::{ArtificialViscosity, LaminarOperator, Motion, Scene, SurfaceTensionModel, Switch, WallSlip};
+use slosh::scene::{
+    ArtificialViscosity, DensityDiffusion, LaminarOperator, Motion, Scene, SurfaceTensionModel, Switch, WallSlip,
+};
 use slosh::studies::scenes::{example_scene, viscous_standing_wave};
 use slosh::studies::stability;
 use slosh::studies::validation::sample;
@@ -47,6 +50,9 @@ struct Options {
     /// The density diffusion's delta in every case (eq. 19; the scenes' 0.1 when absent).
     #[arg(long)]
     delta: Option<f64>,
+    /// The density diffusion's form (the scenes': renormalised).
+    #[arg(long, value_enum)]
+    density_diffusion: Option<Diffusion>,
     /// The acoustic CFL factor of eq. 60 in every case (the scenes' default, 0.75, when absent).
     #[arg(long)]
     cfl: Option<f64>,
@@ -71,6 +77,13 @@ enum Form {
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
+enum Diffusion {
+    Plain,
+    Renormalised,
+    Hydrostatic,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
 enum Operator {
     Morris,
     MonaghanCleary,
@@ -80,6 +93,13 @@ enum Operator {
 fn with_numerics(s: &mut Scene, options: &Options) {
     if let Some(delta) = options.delta {
         s.numerics.delta = delta;
+    }
+    if let Some(form) = options.density_diffusion {
+        s.numerics.density_diffusion = match form {
+            Diffusion::Plain => DensityDiffusion::Plain,
+            Diffusion::Renormalised => DensityDiffusion::Renormalised,
+            Diffusion::Hydrostatic => DensityDiffusion::Hydrostatic,
+        };
     }
     if let Some(cfl) = options.cfl {
         s.numerics.cfl = cfl;
