@@ -16,8 +16,9 @@ pub enum DensityDiffusion {
     Plain,
     /// Antuono et al. (2010, 2012): psi_ij with the renormalised density gradients.
     Renormalised,
-    /// Fourtakas et al. (2019), linearised (eq. 89): psi_ij with the hydrostatic density
-    /// gradient in place of the renormalised ones, so no renormalisation pass runs.
+    /// Fourtakas et al. (2019), with the gradient at each particle's density (eq. 89): psi_ij
+    /// with the hydrostatic density gradient in place of the renormalised ones, so no
+    /// renormalisation pass runs.
     Hydrostatic,
 }
 
