@@ -103,8 +103,8 @@ struct Neighbour<const D: usize> {
 
 impl<const D: usize> Neighbour<D> {
     /// Neighbour j, with the hydrostatic density gradient under `hydrostatic`, the body
-    /// acceleration, when it is given (eq. 89); with none, zero until the renormalisation (if
-    /// any) fills it in.
+    /// acceleration, when it is given and j is liquid (eq. 89; the diffusion has no wall
+    /// pairs); otherwise zero until the renormalisation (if any) fills it in.
     fn of(
         p: &Particles<D>,
         velocities: &[SVector<f64, D>],
@@ -115,7 +115,9 @@ impl<const D: usize> Neighbour<D> {
         let rho = p.density[j];
         Self {
             velocity: velocities[j],
-            density_gradient: hydrostatic.map_or(SVector::zeros(), |g| continuity::hydrostatic_gradient(eos, rho, g)),
+            density_gradient: hydrostatic
+                .filter(|_| j < p.n_fluid)
+                .map_or(SVector::zeros(), |g| continuity::hydrostatic_gradient(eos, rho, g)),
             mass: p.mass[j],
             density: rho,
             volume: p.volume(j),
