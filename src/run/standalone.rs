@@ -39,6 +39,17 @@ pub fn output_times(scene: &Scene) -> Vec<f64> {
     (0..=n).map(|k| k as f64 * o.interval).collect()
 }
 
+/// The times a run writes: the output times, and end_time itself when it falls between two of
+/// them, so that a run goes as far as it was asked.
+fn row_times(scene: &Scene) -> Vec<f64> {
+    let mut times = output_times(scene);
+    let (last, end) = (times[times.len() - 1], scene.output.end_time);
+    if end > last + 1e-12 * end {
+        times.push(end);
+    }
+    times
+}
+
 /// Where a run writes, and how it reports progress.
 pub struct RunOptions {
     pub out_dir: Option<PathBuf>,
@@ -66,7 +77,7 @@ pub fn run(scene: &Scene, mut options: RunOptions) -> Result<Vec<Diagnostics>, R
     let vtk_every = (scene.output.vtk_interval / scene.output.interval).round().max(1.0) as usize;
     let mut snapshots = Vec::new();
     let mut rows = Vec::new();
-    for (k, t) in output_times(scene).into_iter().enumerate() {
+    for (k, t) in row_times(scene).into_iter().enumerate() {
         let result = sim.advance_to(t, &kinematics);
         let d = sim.diagnostics();
         if let Some(f) = csv.as_mut() {
@@ -100,4 +111,23 @@ fn flush(
         output::write_pvd(&dir.join("particles.pvd"), snapshots)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn times(end_time: f64, interval: f64) -> Vec<f64> {
+        let mut scene = Scene::default();
+        (scene.output.end_time, scene.output.interval) = (end_time, interval);
+        row_times(&scene)
+    }
+
+    #[test]
+    fn a_run_writes_its_rows_up_to_the_end_time() {
+        assert_eq!(times(0.03, 0.01).len(), 4);
+        assert_eq!(*times(0.03, 0.01).last().unwrap(), 3.0 * 0.01);
+        assert_eq!(times(0.006, 0.01), vec![0.0, 0.006]);
+        assert_eq!(times(0.025, 0.01), vec![0.0, 0.01, 0.02, 0.025]);
+    }
 }

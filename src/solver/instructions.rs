@@ -15,6 +15,7 @@
 //! dispatch only calls the clone whose features it detected.
 
 use crate::scene::VectorCode;
+use crate::sph::neighbours::Dispatch;
 
 /// The instruction set of a run's pair loops.
 #[derive(Clone, Copy, Debug)]
@@ -45,5 +46,12 @@ impl Instructions {
     #[inline(always)]
     pub fn run<R>(&self, gather: impl FnOnce() -> R) -> R {
         self.0.dispatch(gather)
+    }
+}
+
+impl Dispatch for Instructions {
+    #[inline(always)]
+    fn run<R>(&self, task: impl FnOnce() -> R) -> R {
+        Instructions::run(self, task)
     }
 }

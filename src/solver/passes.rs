@@ -1,5 +1,7 @@
 //! The passes of one force evaluation and one step, in the order the step runs them. Each pass
-//! gathers per particle over its neighbours, so results do not depend on the thread count.
+//! gathers per particle over its neighbours, except the continuity pass, which visits each
+//! liquid pair once in a fixed order of tasks and gives its term to both; so results do not
+//! depend on the thread count.
 //!
 //! | pass | computes | terms (docs/formulation.md) |
 //! | --- | --- | --- |
@@ -145,10 +147,11 @@ pub(super) struct Scratch<const D: usize> {
     pub(super) grid: CellGrid<D>,
     pub(super) positions: Vec<SVector<f64, D>>,
     pub(super) velocities: Vec<SVector<f64, D>>,
-    /// u_p of every particle; the walls' stay zero (at rest in the tank frame), so that the
-    /// continuity pass reads any neighbour's without asking which kind it is.
+    /// u_p of every liquid particle.
     pub(super) predicted_velocity: Vec<SVector<f64, D>>,
     pub(super) continuity_rate: Vec<f64>,
+    /// The continuity rates in the mid-step grid's slot order, as the pair pass sums them.
+    continuity_by_slot: Vec<f64>,
     /// m dE_internal over the drift, [by continuity, by diffusion], of each run of
     /// `TOTALS_CHUNK` liquid particles.
     pub(super) drift_energy: Vec<[f64; 2]>,
@@ -174,8 +177,9 @@ impl<const D: usize> Scratch<D> {
             grid: cell_grid(config, &particles.position),
             positions: particles.position.clone(),
             velocities: particles.velocity.clone(),
-            predicted_velocity: vec![SVector::zeros(); n],
+            predicted_velocity: vec![SVector::zeros(); nf],
             continuity_rate: vec![0.0; nf],
+            continuity_by_slot: vec![0.0; nf],
             drift_energy: Vec::with_capacity(nf.div_ceil(TOTALS_CHUNK)),
             renormalised: vec![Renormalised::default(); nf],
             walls: Vec::with_capacity(n - nf),
@@ -206,6 +210,7 @@ impl<const D: usize> Scratch<D> {
             + bytes(&self.velocities)
             + bytes(&self.predicted_velocity)
             + bytes(&self.continuity_rate)
+            + bytes(&self.continuity_by_slot)
             + bytes(&self.drift_energy)
             + bytes(&self.renormalised)
             + bytes(&self.walls)
@@ -239,44 +244,20 @@ pub(super) fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, sc
     let nm = config.newmark;
     let p = &mut state.particles;
     let nf = p.n_fluid;
-    scratch.predicted_velocity[..nf]
+    scratch
+        .predicted_velocity
         .par_iter_mut()
         .zip(p.velocity[..nf].par_iter().zip(state.acceleration.par_iter()))
         .for_each(|(u_p, (u, a))| *u_p = nm.predict_velocity(u, a, dt));
     scratch.positions.clone_from(&p.position);
     scratch.positions[..nf]
         .par_iter_mut()
-        .zip(scratch.predicted_velocity[..nf].par_iter())
+        .zip(scratch.predicted_velocity.par_iter())
         .for_each(|(x, u_p)| *x = nm.midpoint(x, u_p, dt));
     wrap_periodic(config, &mut scratch.positions[..nf]);
     scratch.grid.build(&scratch.positions, nf);
 
-    let (kernel, grid, mid, u_p) =
-        (config.kernel, &scratch.grid, scratch.positions.as_slice(), scratch.predicted_velocity.as_slice());
-    let (mass, instructions) = (p.mass.as_slice(), config.instructions);
-    scratch.continuity_rate.par_iter_mut().enumerate().for_each(|(i, rate)| {
-        *rate = instructions.run(
-            #[inline(always)]
-            || {
-                let mut sum = 0.0;
-                let (sum_ref, u_i) = (&mut sum, u_p[i]);
-                // move: the closure holds copies of what it reads (see fluid_rates).
-                grid.for_each_neighbour(
-                    mid,
-                    &mid[i],
-                    #[inline(always)]
-                    move |j, x_ij, r| {
-                        if j == i {
-                            return;
-                        }
-                        *sum_ref +=
-                            continuity::velocity_divergence(mass[j], &(u_i - u_p[j]), &kernel.gradient(&x_ij, r));
-                    },
-                );
-                sum
-            },
-        )
-    });
+    continuity_at_midstep(config, p, scratch);
 
     let eos = config.eos;
     let rates =
@@ -299,6 +280,43 @@ pub(super) fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, sc
         .for_each(|(x, (u, a))| *x = nm.predict_position(x, u, a, dt));
     wrap_periodic(config, &mut p.position[..nf]);
     std::mem::swap(&mut state.diffusion, &mut state.diffusion_previous);
+}
+
+/// Eq. 18's velocity divergence of each liquid particle at the mid-step positions, with the
+/// predicted velocities: each liquid pair once, given to both (its term is symmetric), then
+/// each particle's walls, at rest in the tank frame.
+fn continuity_at_midstep<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &mut Scratch<D>) {
+    let (kernel, grid, u_p, instructions) =
+        (config.kernel, &scratch.grid, scratch.predicted_velocity.as_slice(), &config.instructions);
+    let mass = p.mass.as_slice();
+    let by_slot = &mut scratch.continuity_by_slot;
+    by_slot.fill(0.0);
+    grid.for_each_fluid_pair(
+        instructions,
+        by_slot,
+        #[inline(always)]
+        |i, j, x_ij, r, rate_i, rate_j| {
+            // m_j u_ij . grad_i W_ij, and for j the same dot product: u_ji and grad_j W_ji are
+            // both negated.
+            let divergence = (u_p[i] - u_p[j]).dot(&kernel.gradient(x_ij, r));
+            *rate_i += mass[j] * divergence;
+            *rate_j += mass[i] * divergence;
+        },
+    );
+    by_slot.par_iter_mut().enumerate().for_each(|(slot, rate)| {
+        let u_i = u_p[grid.fluid_particle(slot)];
+        instructions.run(
+            #[inline(always)]
+            || {
+                grid.for_each_wall_neighbour(
+                    grid.fluid_position(slot),
+                    #[inline(always)]
+                    |w, x_iw, r| *rate += continuity::velocity_divergence(mass[w], &u_i, &kernel.gradient(&x_iw, r)),
+                )
+            },
+        )
+    });
+    grid.fluid_slots_to_particles(by_slot, &mut scratch.continuity_rate);
 }
 
 /// The internal energy m e(rho) that a density change by continuity and by diffusion puts in,

@@ -8,11 +8,20 @@
 //! are adjacent in that order, which makes each row one run of candidates (3 runs in 2D, 9 in 3D,
 //! instead of 9 or 27 cells), and the fluid-only query stops before the walls' block.
 //!
+//! `for_each_fluid_pair` visits each pair of liquid particles once instead (a half stencil,
+//! layer by layer in two phases), for a pass whose pair term is symmetric.
+//!
 //! The queries are `#[inline(always)]`: a pass's gather is compiled for the instruction set
 //! its run chose (solver/instructions.rs) only as far as its calls are inlined into it.
 
 use nalgebra::SVector;
 use std::ops::Range;
+
+/// Runs a task of `CellGrid::for_each_fluid_pair` compiled for an instruction set: the
+/// solver's choice (solver/instructions.rs), which the grid does not know.
+pub trait Dispatch: Sync {
+    fn run<R>(&self, task: impl FnOnce() -> R) -> R;
+}
 
 /// Slots a scan filters at a time, on the stack. A run of the stencil's 3 cells holds about
 /// 3 (2h/dx)^D candidates: 24 in 2D and 68 in 3D at h = 1.414 dx, 48 in 2D at 2 dx.
@@ -36,6 +45,11 @@ pub struct CellGrid<const D: usize> {
     /// Position of each slot.
     sorted_position: Vec<SVector<f64, D>>,
     key_of: Vec<u32>,
+    /// Whether any wall particle lies in a cell of each cell's stencil, so that a wall query
+    /// from a cell far from the walls returns at once.
+    walls_in_reach: Vec<bool>,
+    /// The marks' buffer while they widen.
+    widened: Vec<bool>,
 }
 
 /// Cells `first..=last` (linear indices, adjacent along x) and the x shift of their periodic
@@ -79,6 +93,8 @@ impl<const D: usize> CellGrid<D> {
             sorted: Vec::new(),
             sorted_position: Vec::new(),
             key_of: Vec::new(),
+            walls_in_reach: Vec::new(),
+            widened: Vec::new(),
         }
     }
 
@@ -127,6 +143,8 @@ impl<const D: usize> CellGrid<D> {
     pub fn memory_bytes(&self) -> usize {
         4 * (self.key_start.capacity() + self.sorted.capacity() + self.key_of.capacity())
             + self.sorted_position.capacity() * std::mem::size_of::<SVector<f64, D>>()
+            + self.walls_in_reach.capacity()
+            + self.widened.capacity()
     }
 
     /// Sorts the particles into cells (a stable counting sort; reuses its buffers). Particles
@@ -156,6 +174,36 @@ impl<const D: usize> CellGrid<D> {
         }
         self.key_start.copy_within(0..n_keys, 1);
         self.key_start[0] = 0;
+        self.mark_walls_in_reach();
+    }
+
+    /// Marks the cells with a wall particle, then widens the marks by one cell along each axis
+    /// in turn (wrapping along a periodic x): the cells whose stencil holds a wall particle.
+    fn mark_walls_in_reach(&mut self) {
+        let n = self.n_cells;
+        let (mut marks, mut widened) = (std::mem::take(&mut self.walls_in_reach), std::mem::take(&mut self.widened));
+        marks.clear();
+        marks.extend((0..n).map(|c| self.key_start[n + c + 1] > self.key_start[n + c]));
+        widened.resize(n, false);
+        let mut stride = 1;
+        for a in 0..D {
+            let (len, periodic) = (self.dims[a], a == 0 && self.period_x.is_some());
+            // Cell c = (block len + k) stride + inner, k the coordinate along axis a.
+            for block in 0..n / (stride * len) {
+                for k in 0..len {
+                    let below = if k > 0 { Some(k - 1) } else { periodic.then_some(len - 1) };
+                    let above = if k + 1 < len { Some(k + 1) } else { periodic.then_some(0) };
+                    let cell = |k: usize, inner: usize| (block * len + k) * stride + inner;
+                    for inner in 0..stride {
+                        let marked = |k: Option<usize>| k.is_some_and(|k| marks[cell(k, inner)]);
+                        widened[cell(k, inner)] = marks[cell(k, inner)] || marked(below) || marked(above);
+                    }
+                }
+            }
+            std::mem::swap(&mut marks, &mut widened);
+            stride *= len;
+        }
+        (self.walls_in_reach, self.widened) = (marks, widened);
     }
 
     /// Calls `visit(j, x_ij, r)` for every particle j within the support of the point x,
@@ -205,6 +253,163 @@ impl<const D: usize> CellGrid<D> {
         );
     }
 
+    /// Calls `visit(i, j, x_ij, r, a_i, a_j)` once for every pair of fluid particles i, j within
+    /// the support of each other (Newton's third law: a pair's term is computed once and given
+    /// to both), with a_i and a_j their accumulators in `accumulators`, which holds one per
+    /// fluid slot (`fluid_slots_to_particles` takes them to the particles' order).
+    ///
+    /// Each particle pairs with the later slots of its cell and the cells after it along x in
+    /// its row, then the rows after its own along the slower axes (a half stencil), so a pair
+    /// never spans more than two layers of cells along the slowest axis. The layers run as tasks
+    /// in two phases, the even then the odd ones: within a phase no two tasks touch one
+    /// accumulator, and each runs its pairs in slot order, so every sum is the same whatever the
+    /// thread count.
+    #[inline(always)]
+    pub fn for_each_fluid_pair<T: Send>(
+        &self,
+        dispatch: &impl Dispatch,
+        accumulators: &mut [T],
+        visit: impl Fn(usize, usize, &SVector<f64, D>, f64, &mut T, &mut T) + Sync,
+    ) {
+        debug_assert_eq!(accumulators.len(), self.key_start[self.n_cells] as usize, "one accumulator per fluid slot");
+        let n_layers = self.dims[D - 1];
+        for phase in 0..2 {
+            let tasks = 0..n_layers.saturating_sub(phase).div_ceil(2);
+            self.pair_layers(dispatch, phase, tasks, accumulators, 0, &visit);
+        }
+    }
+
+    /// The tasks `tasks` of a phase (task t runs layer phase + 2 t) over their accumulators,
+    /// from slot `offset` on, split in halves between the threads.
+    fn pair_layers<T: Send>(
+        &self,
+        dispatch: &impl Dispatch,
+        phase: usize,
+        tasks: Range<usize>,
+        accumulators: &mut [T],
+        offset: usize,
+        visit: &(impl Fn(usize, usize, &SVector<f64, D>, f64, &mut T, &mut T) + Sync),
+    ) {
+        match tasks.len() {
+            0 => {}
+            1 => dispatch.run(
+                #[inline(always)]
+                || self.pair_layer(phase + 2 * tasks.start, accumulators, offset, visit),
+            ),
+            n => {
+                let middle = tasks.start + n / 2;
+                let boundary = self.layer_start(phase + 2 * middle);
+                let (low, high) = accumulators.split_at_mut(boundary - offset);
+                rayon::join(
+                    || self.pair_layers(dispatch, phase, tasks.start..middle, low, offset, visit),
+                    || self.pair_layers(dispatch, phase, middle..tasks.end, high, boundary, visit),
+                );
+            }
+        }
+    }
+
+    /// The first fluid slot of a layer of cells along the slowest axis.
+    fn layer_start(&self, layer: usize) -> usize {
+        self.key_start[layer * (self.n_cells / self.dims[D - 1])] as usize
+    }
+
+    /// Every pair from the fluid slots of one layer, the slots from `offset` on in
+    /// `accumulators` (this layer's and the next one's).
+    #[inline(always)]
+    fn pair_layer<T>(
+        &self,
+        layer: usize,
+        accumulators: &mut [T],
+        offset: usize,
+        visit: &impl Fn(usize, usize, &SVector<f64, D>, f64, &mut T, &mut T),
+    ) {
+        for slot in self.layer_start(layer)..self.layer_start(layer + 1) {
+            let i = self.sorted[slot] as usize;
+            self.for_each_forward_run(
+                slot,
+                #[inline(always)]
+                |slots, x| {
+                    self.scan_slots(
+                        slots,
+                        &x,
+                        #[inline(always)]
+                        |other, x_ij, r| {
+                            let (a_i, a_j) = pair_mut(accumulators, slot - offset, other - offset);
+                            visit(i, self.sorted[other] as usize, &x_ij, r, a_i, a_j);
+                        },
+                    );
+                },
+            );
+        }
+    }
+
+    /// Calls `f(slots, x')` for the runs of fluid slots after `slot` in the half stencil of its
+    /// cell (see `for_each_fluid_pair`), x' being the slot's position moved by the run's
+    /// periodic shift.
+    #[inline(always)]
+    fn for_each_forward_run(&self, slot: usize, mut f: impl FnMut(Range<usize>, SVector<f64, D>)) {
+        let x = self.sorted_position[slot];
+        let centre = self.cell_coords(&x);
+        let cell = self.linear(&centre);
+        // The own row: the rest of the cell, then the next cell along x.
+        let own = slot + 1..self.key_start[cell + 1] as usize;
+        match self.neighbour_cell(&centre, &unit_x(1)) {
+            Some((next, shift)) if shift == 0.0 && next == cell + 1 => {
+                f(own.start..self.key_start[next + 1] as usize, x)
+            }
+            Some((next, shift)) => {
+                f(own, x);
+                f(self.slots(Run { first: next, last: next, shift }, 0), shifted(&x, shift));
+            }
+            None => f(own, x),
+        }
+        // The rows after it: along the slower axes, offsets lexicographically positive with the
+        // slowest axis first, each row's three cells along x.
+        for_each_row_offset::<D>(
+            #[inline(always)]
+            |offset| {
+                if positive_after_x(offset) {
+                    self.for_each_row_run(
+                        &centre,
+                        offset,
+                        #[inline(always)]
+                        |run| f(self.slots(run, 0), shifted(&x, run.shift)),
+                    );
+                }
+            },
+        );
+    }
+
+    /// As `for_each_neighbour_among` over the walls only.
+    #[inline(always)]
+    pub fn for_each_wall_neighbour(&self, x: &SVector<f64, D>, mut visit: impl FnMut(usize, SVector<f64, D>, f64)) {
+        if !self.walls_in_reach[self.linear(&self.cell_coords(x))] {
+            return;
+        }
+        self.for_each_run(
+            x,
+            #[inline(always)]
+            |run, x| self.scan(self.slots(run, self.n_cells), &x, &mut visit),
+        );
+    }
+
+    /// The fluid particle in a slot of the fluid block.
+    pub fn fluid_particle(&self, slot: usize) -> usize {
+        self.sorted[slot] as usize
+    }
+
+    /// The position of a fluid slot's particle.
+    pub fn fluid_position(&self, slot: usize) -> &SVector<f64, D> {
+        &self.sorted_position[slot]
+    }
+
+    /// Writes each fluid slot's value of `by_slot` into `by_particle` at its particle's index.
+    pub fn fluid_slots_to_particles<T: Copy>(&self, by_slot: &[T], by_particle: &mut [T]) {
+        for (slot, value) in by_slot.iter().enumerate() {
+            by_particle[self.sorted[slot] as usize] = *value;
+        }
+    }
+
     /// The slots of a run's cells in the block of keys from `block` on (fluid 0, walls n_cells).
     #[inline(always)]
     fn slots(&self, run: Run, block: usize) -> Range<usize> {
@@ -218,6 +423,17 @@ impl<const D: usize> CellGrid<D> {
     /// 2D, 84 % in 3D, in no order a predictor learns. The hits keep their order and their bits.
     #[inline(always)]
     fn scan(&self, slots: Range<usize>, x: &SVector<f64, D>, visit: &mut impl FnMut(usize, SVector<f64, D>, f64)) {
+        self.scan_slots(
+            slots,
+            x,
+            #[inline(always)]
+            |slot, x_ij, r| (*visit)(self.sorted[slot] as usize, x_ij, r),
+        );
+    }
+
+    /// As `scan`, calling `visit(slot, x_ij, r)` with the slot of each hit.
+    #[inline(always)]
+    fn scan_slots(&self, slots: Range<usize>, x: &SVector<f64, D>, mut visit: impl FnMut(usize, SVector<f64, D>, f64)) {
         let mut start = slots.start;
         while start < slots.end {
             let end = slots.end.min(start + SCAN_CHUNK);
@@ -234,7 +450,7 @@ impl<const D: usize> CellGrid<D> {
             for &k in &hits[..n_hits] {
                 let slot = start + k as usize;
                 let x_ij = x - self.sorted_position[slot];
-                visit(self.sorted[slot] as usize, x_ij, r2[k as usize].sqrt());
+                visit(slot, x_ij, r2[k as usize].sqrt());
             }
             start = end;
         }
@@ -245,40 +461,52 @@ impl<const D: usize> CellGrid<D> {
     /// grid's edge splits them.
     #[inline(always)]
     fn for_each_run(&self, x: &SVector<f64, D>, mut f: impl FnMut(Run, SVector<f64, D>)) {
-        let centre = self.cell_coords(x);
-        // Offsets along the axes after x; offset[0] is stepped inside.
-        let mut offset = [-1i64; D];
-        offset[0] = 0;
-        loop {
-            let mut run: Option<Run> = None;
-            for dx in -1..=1 {
-                offset[0] = dx;
-                let Some((cell, shift)) = self.neighbour_cell(&centre, &offset) else { continue };
-                match run {
-                    Some(ref mut r) if r.last + 1 == cell && r.shift == shift => r.last = cell,
-                    _ => {
-                        if let Some(r) = run {
-                            f(r, shifted(x, r.shift));
-                        }
-                        run = Some(Run { first: cell, last: cell, shift });
+        self.for_each_run_of_cell(
+            &self.cell_coords(x),
+            #[inline(always)]
+            |run| f(run, shifted(x, run.shift)),
+        );
+    }
+
+    /// The runs of cells in the stencil of the cell at `centre`.
+    // `|run| f(run)`, not `&mut f`: through `&mut F`'s `FnMut` the inliner left the passes'
+    // gathers out of line, a call per pair.
+    #[allow(clippy::redundant_closure)]
+    #[inline(always)]
+    fn for_each_run_of_cell(&self, centre: &[usize; D], mut f: impl FnMut(Run)) {
+        for_each_row_offset::<D>(
+            #[inline(always)]
+            |offset| {
+                self.for_each_row_run(
+                    centre,
+                    offset,
+                    #[inline(always)]
+                    |run| f(run),
+                )
+            },
+        );
+    }
+
+    /// The runs of the three cells along x at `offset` (along the other axes) from `centre`.
+    #[inline(always)]
+    fn for_each_row_run(&self, centre: &[usize; D], offset: &[i64; D], mut f: impl FnMut(Run)) {
+        let mut offset = *offset;
+        let mut run: Option<Run> = None;
+        for dx in -1..=1 {
+            offset[0] = dx;
+            let Some((cell, shift)) = self.neighbour_cell(centre, &offset) else { continue };
+            match run {
+                Some(ref mut r) if r.last + 1 == cell && r.shift == shift => r.last = cell,
+                _ => {
+                    if let Some(r) = run {
+                        f(r);
                     }
+                    run = Some(Run { first: cell, last: cell, shift });
                 }
             }
-            if let Some(r) = run {
-                f(r, shifted(x, r.shift));
-            }
-            let mut a = 1;
-            while a < D {
-                offset[a] += 1;
-                if offset[a] <= 1 {
-                    break;
-                }
-                offset[a] = -1;
-                a += 1;
-            }
-            if a == D {
-                return;
-            }
+        }
+        if let Some(r) = run {
+            f(r);
         }
     }
 
@@ -321,10 +549,66 @@ fn shifted<const D: usize>(x: &SVector<f64, D>, shift: f64) -> SVector<f64, D> {
     x
 }
 
+/// The offset of `dx` cells along x.
+fn unit_x<const D: usize>(dx: i64) -> [i64; D] {
+    let mut offset = [0; D];
+    offset[0] = dx;
+    offset
+}
+
+/// Calls `f(offset)` for the 3^(D-1) offsets of the stencil's rows along the axes after x
+/// (-1, 0, 1 each, the first axis fastest); offset[0] is 0, for the row's runs to step.
+#[inline(always)]
+fn for_each_row_offset<const D: usize>(mut f: impl FnMut(&[i64; D])) {
+    let mut offset = [-1i64; D];
+    offset[0] = 0;
+    loop {
+        f(&offset);
+        let mut a = 1;
+        while a < D {
+            offset[a] += 1;
+            if offset[a] <= 1 {
+                break;
+            }
+            offset[a] = -1;
+            a += 1;
+        }
+        if a == D {
+            return;
+        }
+    }
+}
+
+/// Whether the offset along the axes after x is lexicographically positive, the slowest axis
+/// first: the rows of a half stencil.
+fn positive_after_x<const D: usize>(offset: &[i64; D]) -> bool {
+    (1..D).rev().map(|a| offset[a]).find(|&o| o != 0).is_some_and(|o| o > 0)
+}
+
+/// Mutable references to two distinct elements of a slice.
+#[inline(always)]
+fn pair_mut<T>(values: &mut [T], a: usize, b: usize) -> (&mut T, &mut T) {
+    if a < b {
+        let (low, high) = values.split_at_mut(b);
+        (&mut low[a], &mut high[0])
+    } else {
+        let (low, high) = values.split_at_mut(a);
+        (&mut high[0], &mut low[b])
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use nalgebra::Vector2;
+
+    struct Baseline;
+
+    impl Dispatch for Baseline {
+        fn run<R>(&self, task: impl FnOnce() -> R) -> R {
+            task()
+        }
+    }
 
     fn brute_force(points: &[Vector2<f64>], x: &Vector2<f64>, support: f64, period: Option<f64>) -> Vec<usize> {
         let mut found: Vec<usize> = (0..points.len())
@@ -338,6 +622,56 @@ mod tests {
             .collect();
         found.sort();
         found
+    }
+
+    /// Every pair within the support once, with x_ij from the first to the second, against
+    /// the brute force, in 2D and 3D, periodic or not.
+    #[test]
+    fn visits_each_pair_within_the_support_once() {
+        fn check<const D: usize>(points: &[SVector<f64, D>], support: f64, period: Option<f64>) {
+            let mut grid = CellGrid::new(SVector::zeros(), SVector::repeat(1.0), support, period);
+            let n_fluid = points.len() * 3 / 4;
+            grid.build(points, n_fluid);
+            let pairs = std::sync::Mutex::new(Vec::new());
+            let mut counts = vec![0usize; n_fluid];
+            grid.for_each_fluid_pair(&Baseline, &mut counts, |i, j, x_ij, r, a_i, a_j| {
+                *a_i += 1;
+                *a_j += 1;
+                pairs.lock().unwrap().push((i.min(j), i.max(j), *x_ij, r, i));
+            });
+            let mut pairs = pairs.into_inner().unwrap();
+            pairs.sort_by_key(|p| (p.0, p.1));
+            let mut expected = Vec::new();
+            for i in 0..n_fluid {
+                for j in i + 1..n_fluid {
+                    let mut d = points[i] - points[j];
+                    if let Some(p) = period {
+                        d[0] -= p * (d[0] / p).round();
+                    }
+                    if d.norm() < support {
+                        expected.push((i, j, d));
+                    }
+                }
+            }
+            assert_eq!(pairs.len(), expected.len());
+            for ((i, j, x_ij, r, first), (ei, ej, d)) in pairs.iter().zip(&expected) {
+                assert_eq!((i, j), (ei, ej));
+                let sign = if first == i { 1.0 } else { -1.0 };
+                assert!((x_ij * sign - d).norm() < 1e-12 && (r - d.norm()).abs() < 1e-12);
+            }
+            let mut by_particle = vec![0usize; n_fluid];
+            grid.fluid_slots_to_particles(&counts, &mut by_particle);
+            for (i, count) in by_particle.iter().enumerate() {
+                assert_eq!(*count, expected.iter().filter(|(a, b, _)| *a == i || *b == i).count());
+            }
+        }
+        let coordinate = |k: usize, a: usize| ((k * [37, 53, 71][a] + 11 * a) % 101) as f64 * 0.0099;
+        let points2: Vec<SVector<f64, 2>> = (0..400).map(|k| SVector::from_fn(|a, _| coordinate(k, a))).collect();
+        let points3: Vec<SVector<f64, 3>> = (0..600).map(|k| SVector::from_fn(|a, _| coordinate(k, a))).collect();
+        for period in [None, Some(1.0)] {
+            check(&points2, 0.15, period);
+            check(&points3, 0.3, period);
+        }
     }
 
     #[test]
