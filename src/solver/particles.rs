@@ -15,7 +15,8 @@ pub enum Kind {
 pub struct Particles<const D: usize> {
     pub n_fluid: usize,
     pub position: Vec<SVector<f64, D>>,
-    /// Fluid: velocity in the tank frame. Wall: the extrapolated no-slip velocity (Adami 2012).
+    /// Fluid: velocity in the tank frame. Wall: zero, at rest in the tank frame (the
+    /// extrapolated no-slip velocity of eq. 49 is the force evaluation's, in its scratch).
     pub velocity: Vec<SVector<f64, D>>,
     pub density: Vec<f64>,
     pub pressure: Vec<f64>,
