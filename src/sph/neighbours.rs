@@ -461,27 +461,15 @@ impl<const D: usize> CellGrid<D> {
     /// grid's edge splits them.
     #[inline(always)]
     fn for_each_run(&self, x: &SVector<f64, D>, mut f: impl FnMut(Run, SVector<f64, D>)) {
-        self.for_each_run_of_cell(
-            &self.cell_coords(x),
-            #[inline(always)]
-            |run| f(run, shifted(x, run.shift)),
-        );
-    }
-
-    /// The runs of cells in the stencil of the cell at `centre`.
-    // `|run| f(run)`, not `&mut f`: through `&mut F`'s `FnMut` the inliner left the passes'
-    // gathers out of line, a call per pair.
-    #[allow(clippy::redundant_closure)]
-    #[inline(always)]
-    fn for_each_run_of_cell(&self, centre: &[usize; D], mut f: impl FnMut(Run)) {
+        let centre = self.cell_coords(x);
         for_each_row_offset::<D>(
             #[inline(always)]
             |offset| {
                 self.for_each_row_run(
-                    centre,
+                    &centre,
                     offset,
                     #[inline(always)]
-                    |run| f(run),
+                    |run| f(run, shifted(x, run.shift)),
                 )
             },
         );
