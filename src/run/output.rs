@@ -83,12 +83,9 @@ pub fn write_vtp<const D: usize>(path: &Path, p: &Particles<D>) -> std::io::Resu
     let n = p.len();
     let points: Vec<f64> =
         p.position.iter().flat_map(|x| to_world(x).into_iter().copied().collect::<Vec<_>>()).collect();
-    let velocity: Vec<f64> = p
-        .velocity
-        .iter()
-        .enumerate()
-        .flat_map(|(i, u)| {
-            let u = if p.kind(i) == Kind::Fluid { to_world(u) } else { nalgebra::Vector3::zeros() };
+    let velocity: Vec<f64> = (0..n)
+        .flat_map(|i| {
+            let u = if p.kind(i) == Kind::Fluid { to_world(&p.velocity[i]) } else { nalgebra::Vector3::zeros() };
             [u.x, u.y, u.z]
         })
         .collect();

@@ -177,7 +177,7 @@ pub fn build<const D: usize>(scene: &Scene, eos: &Tait, slopes: [f64; 2]) -> Par
     let mut particles = Particles {
         n_fluid,
         position: Vec::with_capacity(n),
-        velocity: vec![SVector::zeros(); n],
+        velocity: vec![SVector::zeros(); n_fluid],
         density: Vec::with_capacity(n),
         pressure: vec![0.0; n],
         mass: Vec::with_capacity(n),

@@ -4,9 +4,9 @@
 //! Per step: predict velocities; one neighbour pass at mid-step for the continuity rate; drift
 //! positions and densities; rebuild the cells; one pass for renormalisation and walls; one pass
 //! for the accelerations, the density diffusion and the loads on the tank; correct.
-//! Every pass gathers per particle, except the continuity pass, which takes each liquid pair
-//! once in a fixed order of tasks (`CellGrid::for_each_fluid_pair`), so results do not depend
-//! on the thread count.
+//! Every pass gathers per particle, except the continuity pass and the accelerations' liquid
+//! pairs, which take each liquid pair once in a fixed order of tasks
+//! (`CellGrid::for_each_fluid_pair`), so results do not depend on the thread count.
 //!
 //! `run::simulation::Simulation` is the one stepping path, whatever the dimension; `Solver::<D>`
 //! is the lower entry for a study that reads the particles, and refuses a scene of another
@@ -125,7 +125,8 @@ impl<const D: usize> Solver<D> {
         state.impulse = Impulse::opening_at(0.0);
         state.frozen = frozen(&state.particles, &config.reference_point);
         pool.install(|| {
-            scratch.velocities.clone_from(&state.particles.velocity);
+            // the walls' part is the extrapolation's (`evaluate`)
+            scratch.velocities[..state.particles.n_fluid].copy_from_slice(&state.particles.velocity);
             state.budget.power = evaluate(config, state, scratch, &kinematics, 0.0);
             state.limits = limits(config, state);
         });
@@ -290,7 +291,6 @@ fn newmark_step<const D: usize>(
     let before = (trial.loads, config.rigid(&trial.kinematics, trial.time, &frozen));
     drift(config, trial, scratch, dt);
     check_drift(config, trial)?;
-    scratch.velocities.clone_from(&trial.particles.velocity);
     let nm = config.newmark;
     scratch.velocities[..trial.particles.n_fluid]
         .par_iter_mut()

@@ -1,4 +1,5 @@
-//! Particle state: plain arrays, fluid particles first, then wall particles.
+//! Particle state: plain arrays, fluid particles first, then wall particles (the velocities:
+//! fluid only).
 
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
@@ -15,8 +16,9 @@ pub enum Kind {
 pub struct Particles<const D: usize> {
     pub n_fluid: usize,
     pub position: Vec<SVector<f64, D>>,
-    /// Fluid: velocity in the tank frame. Wall: zero, at rest in the tank frame (the
-    /// extrapolated no-slip velocity of eq. 49 is the force evaluation's, in its scratch).
+    /// Velocity in the tank frame, of the fluid particles only (`0..n_fluid`): the walls are at
+    /// rest in it (the extrapolated no-slip velocity of eq. 49 is the force evaluation's, in
+    /// its scratch).
     pub velocity: Vec<SVector<f64, D>>,
     pub density: Vec<f64>,
     pub pressure: Vec<f64>,

@@ -1,7 +1,7 @@
 //! The passes of one force evaluation and one step, in the order the step runs them. Each pass
-//! gathers per particle over its neighbours, except the continuity pass, which visits each
-//! liquid pair once in a fixed order of tasks and gives its term to both; so results do not
-//! depend on the thread count.
+//! gathers per particle over its neighbours, except the continuity pass and the force pass's
+//! liquid pairs, which visit each pair of liquid particles once in a fixed order of tasks and
+//! give its terms to both; so results do not depend on the thread count.
 //!
 //! | pass | computes | terms (docs/formulation.md) |
 //! | --- | --- | --- |
@@ -10,7 +10,8 @@
 //! | `extrapolate_walls` | wall pressure, density and no-slip velocity | eqs. 48-49 (Adami et al. 2012) |
 //! | `renormalise` | L_i and the renormalised density gradients; with eq. 78 the velocity gradients' divergence-free part; with the CSF its normals, in the same gather | eqs. 20-21, 25, 78 |
 //! | `surface_tension_pass` | the CSF normals (where `renormalise` does not run), their smoothing near the surface, the CSF acceleration | eqs. 25-36, 40 |
-//! | `fluid_rates` | pressure, artificial and laminar viscosity, pairwise force, body force, density diffusion, the 2D side walls' friction and the wall model, the loads on the tank | eqs. 16-17, 19, 39, 44, 50, 66, 76-79 |
+//! | `fluid_pair_rates` | pressure, artificial and laminar viscosity, pairwise force and density diffusion of each liquid pair, once for both | eqs. 16-17, 19, 39, 50, 78-79 |
+//! | `fluid_rates` | the same terms from the wall neighbours, body force, surface tension, the 2D side walls' friction and the wall model, the loads on the tank | eqs. 16-17, 39, 44, 50, 66, 76-79 |
 //! | `correct` | velocities (and positions for beta > 0) | eqs. 37-38, 61 |
 //! | `limits` | the stability limits of the next step | eq. 60 |
 
@@ -24,9 +25,11 @@ use crate::solver::state::{Loads, State};
 use crate::sph::boundary::{WallState, WallSums};
 use crate::sph::continuity;
 use crate::sph::eos::Tait;
+use crate::sph::kernel::WendlandC2;
 use crate::sph::mirror::Mirrors;
 use crate::sph::momentum;
 use crate::sph::neighbours::CellGrid;
+use crate::sph::pairwise_force::Pairwise;
 use crate::sph::renormalisation::{self, Renormalised};
 use crate::sph::stokes_layer::StokesLayer;
 use crate::sph::surface_tension::{self, Csf, Neighbourhood};
@@ -35,15 +38,17 @@ use crate::sph::viscosity;
 use nalgebra::{SMatrix, SVector, Vector3};
 use rayon::prelude::*;
 
-/// Per fluid particle results of the force pass.
+/// Per fluid particle results of the force pass (`fluid_rates`): its liquid pairs' sums with
+/// the rest added, and what the rest gives the tank and the budget.
 #[derive(Clone, Copy, Debug)]
 struct Rates<const D: usize> {
     acceleration: SVector<f64, D>,
     diffusion: f64,
     wall_acceleration: SVector<f64, D>,
     wall_moment: Vector3<f64>,
-    /// u_i . a_i of each momentum term [W/kg], for the energy budget (compression and
-    /// diffusion stay 0: the drift integrates them).
+    /// u_i . a_i of each momentum term but the liquid pairs' [W/kg], for the energy budget
+    /// (the liquid pairs' are summed per task, `fluid_pair_rates`; compression and diffusion
+    /// stay 0: the drift integrates them).
     power: Terms,
 }
 
@@ -98,8 +103,8 @@ struct Neighbour<const D: usize> {
     density_gradient: SVector<f64, D>,
     mass: f64,
     density: f64,
-    /// V = m/rho and P/rho^2, computed once per evaluation instead of per pair.
-    volume: f64,
+    /// 1/rho and P/rho^2, computed once per evaluation instead of per pair.
+    inv_density: f64,
     p_over_rho2: f64,
 }
 
@@ -122,9 +127,14 @@ impl<const D: usize> Neighbour<D> {
                 .map_or(SVector::zeros(), |g| continuity::hydrostatic_gradient(eos, rho, g)),
             mass: p.mass[j],
             density: rho,
-            volume: p.volume(j),
+            inv_density: 1.0 / rho,
             p_over_rho2: p.pressure[j] / (rho * rho),
         }
+    }
+    /// V = m/rho.
+    #[inline(always)]
+    fn volume(&self) -> f64 {
+        self.mass * self.inv_density
     }
 }
 
@@ -135,7 +145,7 @@ impl<const D: usize> Default for Neighbour<D> {
             density_gradient: SVector::zeros(),
             mass: 0.0,
             density: 0.0,
-            volume: 0.0,
+            inv_density: 0.0,
             p_over_rho2: 0.0,
         }
     }
@@ -164,7 +174,10 @@ pub(super) struct Scratch<const D: usize> {
     neighbours: Vec<Neighbour<D>>,
     /// The CSF gathers; empty when no CSF model is on.
     pub(super) csf: surface_tension::Buffers<D>,
-    /// The loads and powers of each run of `TOTALS_CHUNK` liquid particles.
+    /// The force pass's sums of each liquid particle in the grid's slot order
+    /// (`fluid_pair_rates`, then `fluid_rates`).
+    pair_rates: Vec<PairRates<D>>,
+    /// The loads and powers of each run of `TOTALS_CHUNK` slots of liquid particles.
     partials: Vec<Totals>,
 }
 
@@ -176,7 +189,7 @@ impl<const D: usize> Scratch<D> {
         Self {
             grid: cell_grid(config, &particles.position),
             positions: particles.position.clone(),
-            velocities: particles.velocity.clone(),
+            velocities: vec![SVector::zeros(); n],
             predicted_velocity: vec![SVector::zeros(); nf],
             continuity_rate: vec![0.0; nf],
             continuity_by_slot: vec![0.0; nf],
@@ -199,6 +212,7 @@ impl<const D: usize> Scratch<D> {
             } else {
                 surface_tension::Buffers::default()
             },
+            pair_rates: vec![PairRates::default(); nf],
             partials: Vec::with_capacity(nf.div_ceil(TOTALS_CHUNK)),
         }
     }
@@ -218,6 +232,7 @@ impl<const D: usize> Scratch<D> {
             + bytes(&self.wall_normals)
             + bytes(&self.neighbours)
             + self.csf.memory_bytes()
+            + bytes(&self.pair_rates)
             + bytes(&self.partials)
     }
 }
@@ -247,7 +262,7 @@ pub(super) fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, sc
     scratch
         .predicted_velocity
         .par_iter_mut()
-        .zip(p.velocity[..nf].par_iter().zip(state.acceleration.par_iter()))
+        .zip(p.velocity.par_iter().zip(state.acceleration.par_iter()))
         .for_each(|(u_p, (u, a))| *u_p = nm.predict_velocity(u, a, dt));
     scratch.positions.clone_from(&p.position);
     scratch.positions[..nf]
@@ -273,7 +288,7 @@ pub(super) fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, sc
         .par_iter_mut()
         .zip(rates)
         .for_each(|(rho, (c, (d, d_prev)))| *rho = nm.drift_density(*rho, *c, *d, *d_prev, dt));
-    let (positions, velocities) = (&mut p.position[..nf], &p.velocity[..nf]);
+    let (positions, velocities) = (&mut p.position[..nf], &p.velocity);
     positions
         .par_iter_mut()
         .zip(velocities.par_iter().zip(state.acceleration.par_iter()))
@@ -295,13 +310,14 @@ fn continuity_at_midstep<const D: usize>(config: &Config<D>, p: &Particles<D>, s
         instructions,
         by_slot,
         #[inline(always)]
-        |i, j, x_ij, r, rate_i, rate_j| {
+        |i, j, x_ij, r, rate_i, rate_j, _: &mut ()| {
             // m_j u_ij . grad_i W_ij, and for j the same dot product: u_ji and grad_j W_ji are
             // both negated.
             let divergence = (u_p[i] - u_p[j]).dot(&kernel.gradient(x_ij, r));
             *rate_i += mass[j] * divergence;
             *rate_j += mass[i] * divergence;
         },
+        |_, _| (),
     );
     by_slot.par_iter_mut().enumerate().for_each(|(slot, rate)| {
         let u_i = u_p[grid.fluid_particle(slot)];
@@ -337,7 +353,7 @@ fn wrap_periodic<const D: usize>(config: &Config<D>, positions: &mut [SVector<f6
 pub(super) fn correct<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &Scratch<D>, dt: f64) {
     let nm = config.newmark;
     let nf = state.particles.n_fluid;
-    let (positions, velocities) = (&mut state.particles.position[..nf], &mut state.particles.velocity[..nf]);
+    let (positions, velocities) = (&mut state.particles.position[..nf], &mut state.particles.velocity);
     velocities.par_iter_mut().zip(scratch.predicted_velocity.par_iter().zip(state.acceleration.par_iter())).for_each(
         |(u, (u_p, a))| {
             *u = nm.correct_velocity(u_p, a, dt);
@@ -355,7 +371,7 @@ pub(super) fn correct<const D: usize>(config: &Config<D>, state: &mut State<D>, 
 /// Limits for the next step from the state's velocities and accelerations.
 pub(super) fn limits<const D: usize>(config: &Config<D>, state: &State<D>) -> Limits {
     let p = &state.particles;
-    let max_speed = p.velocity[..p.n_fluid].par_iter().map(|u| u.norm()).reduce(|| 0.0, f64::max);
+    let max_speed = p.velocity.par_iter().map(|u| u.norm()).reduce(|| 0.0, f64::max);
     let max_acceleration = state.acceleration.par_iter().map(|a| a.norm()).reduce(|| 0.0, f64::max);
     let nu = config.laminar_viscosity.then_some(config.laminar_operator.stiffest_viscosity(config.nu));
     Limits::new(&config.factors, config.h, config.eos.c0, max_speed, max_acceleration, nu, config.capillarity)
@@ -390,23 +406,31 @@ pub(super) fn evaluate<const D: usize>(
     if let Some(csf) = &config.csf {
         surface_tension_pass(config, csf, p, scratch);
     }
+    let mut by_slot = std::mem::take(&mut scratch.pair_rates);
+    let pair_power = fluid_pair_rates(config, scratch, &mut by_slot);
     let mut partials = std::mem::take(&mut scratch.partials);
     let scratch_view: &Scratch<D> = scratch;
     let instructions = config.instructions;
-    let outputs = state.acceleration.par_iter_mut().zip(state.diffusion.par_iter_mut()).enumerate();
-    outputs
-        .fold_chunks(TOTALS_CHUNK, Totals::default, |mut totals, (i, (a, d))| {
+    by_slot
+        .par_iter_mut()
+        .enumerate()
+        .fold_chunks(TOTALS_CHUNK, Totals::default, |mut totals, (slot, rates)| {
             let r = instructions.run(
                 #[inline(always)]
-                || fluid_rates(config, &frame, p, scratch_view, i),
+                || fluid_rates(config, &frame, p, scratch_view, slot, rates),
             );
-            *a = r.acceleration;
-            *d = r.diffusion;
-            totals.add(p.mass[i], &r);
+            (rates.acceleration, rates.diffusion) = (r.acceleration, r.diffusion);
+            totals.add(p.mass[scratch_view.grid.fluid_particle(slot)], &r);
             totals
         })
         .collect_into_vec(&mut partials);
-    let Totals { loads, power } = partials.iter().fold(Totals::default(), Totals::merged);
+    let Totals { loads, mut power } = partials.iter().fold(Totals::default(), Totals::merged);
+    power.add_scaled(1.0, &pair_power);
+    for (slot, rates) in by_slot.iter().enumerate() {
+        let i = scratch.grid.fluid_particle(slot);
+        (state.acceleration[i], state.diffusion[i]) = (rates.acceleration, rates.diffusion);
+    }
+    scratch.pair_rates = by_slot;
     scratch.partials = partials;
     state.loads = loads;
     state.kinematics = *kinematics;
@@ -489,13 +513,13 @@ fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &m
                         }
                         let (n, f) = (&neighbours[j], kernel.gradient_factor(r));
                         if j < nf {
-                            sums_ref.add(&x_ij, f, n.volume, rho_i, n.density);
+                            sums_ref.add(&x_ij, f, n.volume(), rho_i, n.density);
                             if velocity {
-                                sums_ref.add_velocity(&x_ij, f, n.volume, &(n.velocity - u_i));
+                                sums_ref.add_velocity(&x_ij, f, n.volume(), &(n.velocity - u_i));
                             }
                         }
                         if let Some(csf) = csf {
-                            normal_sums_ref.add(csf, &x_ij, r, f, n.volume, j >= nf);
+                            normal_sums_ref.add(csf, &x_ij, r, f, n.volume(), j >= nf);
                         }
                     },
                 );
@@ -628,110 +652,273 @@ fn supplied_by_tank<const D: usize>(
     rates.wall_moment += (to_world(x) - reference).cross(&to_world(&(-a * m)));
 }
 
-/// Eq. 16 and the delta-SPH rate of liquid particle i, and what its wall neighbours take.
-/// Inlined into the instruction set's clone (`Instructions::run`).
+/// The constants of the force pass's pair terms (eqs. 16-17, 19, 39, 50, 78-79). A move
+/// closure holds its own copy, which the compiler keeps in registers; through captured
+/// references it would reload them at every pair.
+#[derive(Clone, Copy)]
+struct PairTerms<const D: usize> {
+    kernel: WendlandC2<D>,
+    h: f64,
+    c0: f64,
+    nu: f64,
+    alpha: f64,
+    eta2: f64,
+    pressure: bool,
+    artificial: bool,
+    laminar: bool,
+    laminar_walls: bool,
+    reconstructed: bool,
+    monaghan_cleary: bool,
+    pairwise: Option<Pairwise>,
+    diffusion: DensityDiffusion,
+}
+
+/// What the two sides of a pair share: the same seen from i as from j.
+struct Shared {
+    f: f64,
+    /// 1/((r^2 + eta^2) rho_ij).
+    inv_r2_rho: f64,
+    /// u_ij . x_ij.
+    approach: f64,
+    /// P_i/rho_i^2 + P_j/rho_j^2.
+    pressures: f64,
+    /// Eq. 17's Pi_ij without the neighbour's mass.
+    viscous: f64,
+    /// Eq. 50's coefficient without the neighbour's mass, nu (1/rho_i + 1/rho_j) F r^2/(r^2 + eta^2),
+    /// when it runs.
+    morris: f64,
+}
+
+/// One side's acceleration and the powers u . a of its terms [W/kg].
+struct Side<const D: usize> {
+    acceleration: SVector<f64, D>,
+    pressure: f64,
+    artificial_viscosity: f64,
+    laminar_viscosity: f64,
+}
+
+impl<const D: usize> PairTerms<D> {
+    fn of(config: &Config<D>) -> Self {
+        let h = config.h;
+        Self {
+            kernel: config.kernel,
+            h,
+            c0: config.eos.c0,
+            nu: config.nu,
+            alpha: config.alpha,
+            eta2: viscosity::REGULARISER * h * h,
+            pressure: config.pressure,
+            artificial: config.artificial_viscosity,
+            laminar: config.laminar_viscosity,
+            laminar_walls: config.laminar_viscosity && config.wall_slip != WallSlip::FreeSlip,
+            reconstructed: config.reconstructed_viscosity,
+            monaghan_cleary: config.laminar_operator == LaminarOperator::MonaghanCleary,
+            pairwise: config.pairwise,
+            diffusion: config.density_diffusion,
+        }
+    }
+
+    /// The shared part of pair i, j at x_ij = x_i - x_j, |x_ij| = r, with `approach_seen` the
+    /// approach eq. 17 damps (u_ij . x_ij, or eq. 78's, or a wall's normal one).
+    #[inline(always)]
+    fn shared(&self, r: f64, me: &Neighbour<D>, n: &Neighbour<D>, approach: f64, approach_seen: f64) -> Shared {
+        let f = self.kernel.gradient_factor(r);
+        // One division serves both viscous terms: 1/((r^2 + eta^2) rho_ij) and, times rho_ij,
+        // 1/(r^2 + eta^2).
+        let rho_ij = 0.5 * (me.density + n.density);
+        let r2_eta2 = r * r + self.eta2;
+        let inv_r2_rho = 1.0 / (r2_eta2 * rho_ij);
+        let viscous = if self.artificial {
+            viscosity::artificial_viscosity(self.alpha, self.c0, self.h, approach_seen, inv_r2_rho)
+        } else {
+            0.0
+        };
+        let morris = if self.laminar && !self.monaghan_cleary {
+            viscosity::laminar_viscosity_coefficient(self.nu, me.inv_density + n.inv_density, f, r, inv_r2_rho * rho_ij)
+        } else {
+            0.0
+        };
+        Shared { f, inv_r2_rho, approach, pressures: me.p_over_rho2 + n.p_over_rho2, viscous, morris }
+    }
+
+    /// Particle i's side of the pair: its acceleration from neighbour j of mass m_j, with
+    /// x_ij, u_ij and u_i seen from i; the laminar term only where `laminar_pair`. (The
+    /// pairwise force is `pairwise`'s.)
+    #[inline(always)]
+    fn side(
+        &self,
+        s: &Shared,
+        x_ij: &SVector<f64, D>,
+        u_i: &SVector<f64, D>,
+        u_ij: &SVector<f64, D>,
+        m_j: f64,
+        laminar_pair: bool,
+    ) -> Side<D> {
+        let pressure_part = if self.pressure { momentum::pressure_coefficient(m_j, s.pressures) } else { 0.0 };
+        let viscous_part = m_j * s.viscous;
+        let mut acceleration = x_ij * (s.f * (pressure_part - viscous_part));
+        let u_dot_x = u_i.dot(x_ij);
+        let mut side = Side {
+            acceleration: SVector::zeros(),
+            pressure: s.f * pressure_part * u_dot_x,
+            artificial_viscosity: -(s.f * viscous_part * u_dot_x),
+            laminar_viscosity: 0.0,
+        };
+        if laminar_pair {
+            let term = if self.monaghan_cleary {
+                x_ij * (s.f * viscosity::monaghan_cleary_coefficient::<D>(self.nu, m_j, s.approach, s.inv_r2_rho))
+            } else {
+                u_ij * (m_j * s.morris)
+            };
+            acceleration += term;
+            side.laminar_viscosity = u_i.dot(&term);
+        }
+        side.acceleration = acceleration;
+        side
+    }
+
+    /// Eq. 39 on particle i of mass m_i from neighbour j (a wall particle where `wall`), as
+    /// an acceleration, and its power u_i . a; zero when the pairwise force is off.
+    #[inline(always)]
+    fn pairwise(
+        &self,
+        wall: bool,
+        x_ij: &SVector<f64, D>,
+        r: f64,
+        u_i: &SVector<f64, D>,
+        m_i: f64,
+    ) -> (SVector<f64, D>, f64) {
+        match &self.pairwise {
+            Some(pairwise) => {
+                let a = pairwise.pair_force(wall, x_ij, r) / m_i;
+                (a, u_i.dot(&a))
+            }
+            None => (SVector::zeros(), 0.0),
+        }
+    }
+}
+
+/// The liquid-pair sums of one liquid particle: eq. 16's acceleration and eq. 19's diffusion
+/// sum, then the whole of both once `fluid_rates` has added the rest.
+#[derive(Clone, Copy, Debug)]
+struct PairRates<const D: usize> {
+    acceleration: SVector<f64, D>,
+    diffusion: f64,
+}
+
+impl<const D: usize> Default for PairRates<D> {
+    fn default() -> Self {
+        Self { acceleration: SVector::zeros(), diffusion: 0.0 }
+    }
+}
+
+/// Eq. 16's terms and the delta-SPH sum of every pair of liquid particles, each pair once and
+/// given to both (its terms are symmetric: the coefficients with the masses swapped, and
+/// psi_ji = -psi_ij), into `by_slot` in the grid's slot order. Returns the pairs' powers, each
+/// times its particle's mass.
+fn fluid_pair_rates<const D: usize>(config: &Config<D>, scratch: &Scratch<D>, by_slot: &mut [PairRates<D>]) -> Terms {
+    let terms = PairTerms::of(config);
+    let (neighbours, gradients) = (scratch.neighbours.as_slice(), scratch.divergence_free_gradients.as_slice());
+    let laminar = terms.laminar;
+    by_slot.fill(PairRates::default());
+    scratch.grid.for_each_fluid_pair(
+        &config.instructions,
+        by_slot,
+        #[inline(always)]
+        move |i, j, x_ij, r, a_i, a_j, power: &mut Terms| {
+            let (me, n) = (&neighbours[i], &neighbours[j]);
+            let u_ij = me.velocity - n.velocity;
+            let approach = u_ij.dot(x_ij);
+            let approach_seen = if terms.reconstructed {
+                let strain = |gradient: &SMatrix<f64, D, D>| x_ij.dot(&(gradient * x_ij));
+                viscosity::reconstructed_approach(approach, strain(&gradients[i]), strain(&gradients[j]))
+            } else {
+                approach
+            };
+            let s = terms.shared(r, me, n, approach, approach_seen);
+            let (m_i, m_j) = (me.mass, n.mass);
+            let side_i = terms.side(&s, x_ij, &me.velocity, &u_ij, m_j, laminar);
+            let side_j = terms.side(&s, &-x_ij, &n.velocity, &-u_ij, m_i, laminar);
+            a_i.acceleration += side_i.acceleration;
+            a_j.acceleration += side_j.acceleration;
+            power.pressure += m_i * side_i.pressure + m_j * side_j.pressure;
+            power.artificial_viscosity += m_i * side_i.artificial_viscosity + m_j * side_j.artificial_viscosity;
+            power.laminar_viscosity += m_i * side_i.laminar_viscosity + m_j * side_j.laminar_viscosity;
+            if terms.pairwise.is_some() {
+                let (a, power_i) = terms.pairwise(false, x_ij, r, &me.velocity, m_i);
+                let (b, power_j) = terms.pairwise(false, &-x_ij, r, &n.velocity, m_j);
+                (a_i.acceleration, a_j.acceleration) = (a_i.acceleration + a, a_j.acceleration + b);
+                power.surface_tension += m_i * power_i + m_j * power_j;
+            }
+            if terms.diffusion != DensityDiffusion::Off {
+                let psi = continuity::psi(
+                    terms.diffusion,
+                    me.density,
+                    n.density,
+                    &me.density_gradient,
+                    &n.density_gradient,
+                    x_ij,
+                );
+                a_i.diffusion += continuity::diffusion_pair(psi, s.f, n.volume());
+                a_j.diffusion += continuity::diffusion_pair(-psi, s.f, me.volume());
+            }
+        },
+        |mut a, b| {
+            a.add_scaled(1.0, &b);
+            a
+        },
+    )
+}
+
+/// The rest of eq. 16 and the delta-SPH rate of the liquid particle in `slot`, on top of its
+/// liquid pairs' sums: its wall neighbours (and what they take), the body force, the surface
+/// tension, eqs. 76-77. Inlined into the instruction set's clone (`Instructions::run`).
 #[inline(always)]
 fn fluid_rates<const D: usize>(
     config: &Config<D>,
     frame: &TankFrame<D>,
     p: &Particles<D>,
     scratch: &Scratch<D>,
-    i: usize,
+    slot: usize,
+    pairs: &PairRates<D>,
 ) -> Rates<D> {
     let nf = p.n_fluid;
-    let (kernel, neighbours) = (config.kernel, scratch.neighbours.as_slice());
-    let (gradients, wall_normals) = (scratch.divergence_free_gradients.as_slice(), scratch.wall_normals.as_slice());
-    let (h, c0, nu, alpha) = (config.h, config.eos.c0, config.nu, config.alpha);
-    let eta2 = viscosity::REGULARISER * h * h;
-    let (pressure, artificial, laminar, diffusion) =
-        (config.pressure, config.artificial_viscosity, config.laminar_viscosity, config.density_diffusion);
-    let laminar_walls = laminar && config.wall_slip != WallSlip::FreeSlip;
-    let reconstructed = config.reconstructed_viscosity;
-    let monaghan_cleary = config.laminar_operator == LaminarOperator::MonaghanCleary;
-    let pairwise = config.pairwise;
+    let terms = PairTerms::of(config);
+    let (neighbours, wall_normals) = (scratch.neighbours.as_slice(), scratch.wall_normals.as_slice());
+    let grid = &scratch.grid;
+    let i = grid.fluid_particle(slot);
     let (x_i, me) = (p.position[i], neighbours[i]);
-    let (u_i, rho_i, m_i, reference) = (me.velocity, me.density, me.mass, config.reference_point);
-    let inv_rho_i = 1.0 / rho_i;
-    let mut rates = Rates::default();
+    let (u_i, m_i, reference) = (me.velocity, me.mass, config.reference_point);
+    let mut rates = Rates { acceleration: pairs.acceleration, diffusion: pairs.diffusion, ..Rates::default() };
     let sums = &mut rates;
-    // A move closure holds its own copies of these constants, which the compiler keeps in
-    // registers; through captured references it would reload them at every pair.
-    scratch.grid.for_each_neighbour(
-        &p.position,
-        &x_i,
+    grid.for_each_wall_neighbour(
+        grid.fluid_position(slot),
         #[inline(always)]
-        move |j, x_ij, r| {
-            if j == i {
-                return;
-            }
+        move |w, x_iw, r| {
             let rates = &mut *sums;
-            let n = &neighbours[j];
-            let is_wall = j >= nf;
-            let f = kernel.gradient_factor(r);
-            let u_ij = u_i - n.velocity;
-            // One division serves both viscous terms: 1/((r^2 + eta^2) rho_ij) and, times rho_ij,
-            // 1/(r^2 + eta^2).
-            let rho_ij = 0.5 * (rho_i + n.density);
-            let inv_r2_rho = 1.0 / ((r * r + eta2) * rho_ij);
-            let u_dot_x = u_i.dot(&x_ij);
-            let (mut grad_coefficient, mut pressure_part, mut viscous_part) = (0.0, 0.0, 0.0);
-            if pressure {
-                pressure_part = momentum::pressure_coefficient(n.mass, me.p_over_rho2, n.p_over_rho2);
-                grad_coefficient += pressure_part;
-            }
-            if artificial {
-                // Walls are at rest in the tank frame. Choosing the scalar u . x rather than the
-                // vector u: without AVX a vector select costs 7 instructions.
-                let approach = if is_wall && reconstructed {
-                    // the wall's tangential velocity is the liquid's: only the normal approach
-                    let normal = &wall_normals[j - nf];
-                    u_i.dot(normal) * x_ij.dot(normal)
-                } else if is_wall {
-                    u_dot_x
-                } else if reconstructed {
-                    let strain = |gradient: &SMatrix<f64, D, D>| x_ij.dot(&(gradient * x_ij));
-                    let (strain_i, strain_j) = (strain(&gradients[i]), strain(&gradients[j]));
-                    viscosity::reconstructed_approach(u_ij.dot(&x_ij), strain_i, strain_j)
-                } else {
-                    u_ij.dot(&x_ij)
-                };
-                viscous_part = n.mass * viscosity::artificial_viscosity(alpha, c0, h, approach, inv_r2_rho);
-                grad_coefficient -= viscous_part;
-            }
-            let mut acc = x_ij * (f * grad_coefficient);
-            rates.power.pressure += f * pressure_part * u_dot_x;
-            rates.power.artificial_viscosity -= f * viscous_part * u_dot_x;
-            if laminar && (laminar_walls || !is_wall) {
-                let term = if monaghan_cleary {
-                    x_ij * (f * viscosity::monaghan_cleary_coefficient::<D>(nu, n.mass, u_ij.dot(&x_ij), inv_r2_rho))
-                } else {
-                    u_ij * viscosity::laminar_viscosity_coefficient(
-                        nu,
-                        n.volume,
-                        n.mass * inv_rho_i,
-                        f,
-                        r,
-                        inv_r2_rho * rho_ij,
-                    )
-                };
-                acc += term;
-                rates.power.laminar_viscosity += u_i.dot(&term);
-            }
-            if let Some(pairwise) = &pairwise {
-                let term = pairwise.pair_acceleration(is_wall, &x_ij, r, m_i);
-                acc += term;
-                rates.power.surface_tension += u_i.dot(&term);
-            }
-            if is_wall {
-                rates.wall_acceleration += acc;
-                let arm = to_world(&(x_i - x_ij)) - reference;
-                rates.wall_moment += arm.cross(&to_world(&(-acc * m_i)));
-            } else if diffusion != DensityDiffusion::Off {
-                let psi =
-                    continuity::psi(diffusion, rho_i, n.density, &me.density_gradient, &n.density_gradient, &x_ij);
-                rates.diffusion += continuity::diffusion_pair(psi, f, n.volume);
-            }
+            let n = &neighbours[w];
+            let u_iw = u_i - n.velocity;
+            // Walls are at rest in the tank frame. Choosing the scalar u . x rather than the
+            // vector u: without AVX a vector select costs 7 instructions.
+            let approach_seen = if terms.reconstructed {
+                // the wall's tangential velocity is the liquid's: only the normal approach
+                let normal = &wall_normals[w - nf];
+                u_i.dot(normal) * x_iw.dot(normal)
+            } else {
+                u_i.dot(&x_iw)
+            };
+            let s = terms.shared(r, &me, n, u_iw.dot(&x_iw), approach_seen);
+            let side = terms.side(&s, &x_iw, &u_i, &u_iw, n.mass, terms.laminar_walls);
+            let (pairwise, pairwise_power) = terms.pairwise(true, &x_iw, r, &u_i, m_i);
+            let acc = side.acceleration + pairwise;
+            rates.power.pressure += side.pressure;
+            rates.power.artificial_viscosity += side.artificial_viscosity;
+            rates.power.laminar_viscosity += side.laminar_viscosity;
+            rates.power.surface_tension += pairwise_power;
             rates.acceleration += acc;
+            rates.wall_acceleration += acc;
+            let arm = to_world(&(x_i - x_iw)) - reference;
+            rates.wall_moment += arm.cross(&to_world(&(-acc * m_i)));
         },
     );
     rates.acceleration += frame.body_acceleration(&x_i, &u_i);
@@ -749,7 +936,7 @@ fn fluid_rates<const D: usize>(
     if let Some(law) = &config.stokes_layer {
         stokes_layers(config, law, &x_i, &u_i, m_i, &mut rates);
     }
-    rates.diffusion = continuity::diffusion_rate(config.delta, h, c0, rates.diffusion);
+    rates.diffusion = continuity::diffusion_rate(config.delta, config.h, config.eos.c0, rates.diffusion);
     rates
 }
 

@@ -253,57 +253,64 @@ impl<const D: usize> CellGrid<D> {
         );
     }
 
-    /// Calls `visit(i, j, x_ij, r, a_i, a_j)` once for every pair of fluid particles i, j within
-    /// the support of each other (Newton's third law: a pair's term is computed once and given
-    /// to both), with a_i and a_j their accumulators in `accumulators`, which holds one per
-    /// fluid slot (`fluid_slots_to_particles` takes them to the particles' order).
+    /// Calls `visit(i, j, x_ij, r, a_i, a_j, sum)` once for every pair of fluid particles i, j
+    /// within the support of each other (Newton's third law: a pair's term is computed once and
+    /// given to both), with a_i and a_j their accumulators in `accumulators`, which holds one
+    /// per fluid slot (`fluid_slots_to_particles` takes them to the particles' order), and `sum`
+    /// the running task's own total, which starts from `S::default()`. Returns the tasks' totals
+    /// combined by `merge`.
     ///
     /// Each particle pairs with the later slots of its cell and the cells after it along x in
     /// its row, then the rows after its own along the slower axes (a half stencil), so a pair
     /// never spans more than two layers of cells along the slowest axis. The layers run as tasks
     /// in two phases, the even then the odd ones: within a phase no two tasks touch one
-    /// accumulator, and each runs its pairs in slot order, so every sum is the same whatever the
+    /// accumulator, and each runs its pairs in slot order. The tasks' totals are merged in a
+    /// tree that depends on the number of layers alone. So every sum is the same whatever the
     /// thread count.
     #[inline(always)]
-    pub fn for_each_fluid_pair<T: Send>(
+    pub fn for_each_fluid_pair<T: Send, S: Default + Send>(
         &self,
         dispatch: &impl Dispatch,
         accumulators: &mut [T],
-        visit: impl Fn(usize, usize, &SVector<f64, D>, f64, &mut T, &mut T) + Sync,
-    ) {
+        visit: impl Fn(usize, usize, &SVector<f64, D>, f64, &mut T, &mut T, &mut S) + Sync,
+        merge: impl Fn(S, S) -> S + Sync,
+    ) -> S {
         debug_assert_eq!(accumulators.len(), self.key_start[self.n_cells] as usize, "one accumulator per fluid slot");
         let n_layers = self.dims[D - 1];
-        for phase in 0..2 {
-            let tasks = 0..n_layers.saturating_sub(phase).div_ceil(2);
-            self.pair_layers(dispatch, phase, tasks, accumulators, 0, &visit);
-        }
+        let tasks = |phase: usize| 0..n_layers.saturating_sub(phase).div_ceil(2);
+        let ops = (visit, merge);
+        let even = self.pair_layers(dispatch, 0, tasks(0), accumulators, 0, &ops);
+        let odd = self.pair_layers(dispatch, 1, tasks(1), accumulators, 0, &ops);
+        (ops.1)(even, odd)
     }
 
     /// The tasks `tasks` of a phase (task t runs layer phase + 2 t) over their accumulators,
-    /// from slot `offset` on, split in halves between the threads.
-    fn pair_layers<T: Send>(
+    /// from slot `offset` on, split in halves between the threads; their totals merged by
+    /// `ops`' second member, the pairs visited by its first.
+    fn pair_layers<T: Send, S: Default + Send>(
         &self,
         dispatch: &impl Dispatch,
         phase: usize,
         tasks: Range<usize>,
         accumulators: &mut [T],
         offset: usize,
-        visit: &(impl Fn(usize, usize, &SVector<f64, D>, f64, &mut T, &mut T) + Sync),
-    ) {
+        ops: &(impl Fn(usize, usize, &SVector<f64, D>, f64, &mut T, &mut T, &mut S) + Sync, impl Fn(S, S) -> S + Sync),
+    ) -> S {
         match tasks.len() {
-            0 => {}
+            0 => S::default(),
             1 => dispatch.run(
                 #[inline(always)]
-                || self.pair_layer(phase + 2 * tasks.start, accumulators, offset, visit),
+                || self.pair_layer(phase + 2 * tasks.start, accumulators, offset, &ops.0),
             ),
             n => {
                 let middle = tasks.start + n / 2;
                 let boundary = self.layer_start(phase + 2 * middle);
                 let (low, high) = accumulators.split_at_mut(boundary - offset);
-                rayon::join(
-                    || self.pair_layers(dispatch, phase, tasks.start..middle, low, offset, visit),
-                    || self.pair_layers(dispatch, phase, middle..tasks.end, high, boundary, visit),
+                let (low, high) = rayon::join(
+                    || self.pair_layers(dispatch, phase, tasks.start..middle, low, offset, ops),
+                    || self.pair_layers(dispatch, phase, middle..tasks.end, high, boundary, ops),
                 );
+                (ops.1)(low, high)
             }
         }
     }
@@ -314,15 +321,16 @@ impl<const D: usize> CellGrid<D> {
     }
 
     /// Every pair from the fluid slots of one layer, the slots from `offset` on in
-    /// `accumulators` (this layer's and the next one's).
+    /// `accumulators` (this layer's and the next one's); the layer's total.
     #[inline(always)]
-    fn pair_layer<T>(
+    fn pair_layer<T, S: Default>(
         &self,
         layer: usize,
         accumulators: &mut [T],
         offset: usize,
-        visit: &impl Fn(usize, usize, &SVector<f64, D>, f64, &mut T, &mut T),
-    ) {
+        visit: &impl Fn(usize, usize, &SVector<f64, D>, f64, &mut T, &mut T, &mut S),
+    ) -> S {
+        let mut sum = S::default();
         for slot in self.layer_start(layer)..self.layer_start(layer + 1) {
             let i = self.sorted[slot] as usize;
             self.for_each_forward_run(
@@ -335,12 +343,13 @@ impl<const D: usize> CellGrid<D> {
                         #[inline(always)]
                         |other, x_ij, r| {
                             let (a_i, a_j) = pair_mut(accumulators, slot - offset, other - offset);
-                            visit(i, self.sorted[other] as usize, &x_ij, r, a_i, a_j);
+                            visit(i, self.sorted[other] as usize, &x_ij, r, a_i, a_j, &mut sum);
                         },
                     );
                 },
             );
         }
+        sum
     }
 
     /// Calls `f(slots, x')` for the runs of fluid slots after `slot` in the half stencil of its
@@ -622,12 +631,19 @@ mod tests {
             grid.build(points, n_fluid);
             let pairs = std::sync::Mutex::new(Vec::new());
             let mut counts = vec![0usize; n_fluid];
-            grid.for_each_fluid_pair(&Baseline, &mut counts, |i, j, x_ij, r, a_i, a_j| {
-                *a_i += 1;
-                *a_j += 1;
-                pairs.lock().unwrap().push((i.min(j), i.max(j), *x_ij, r, i));
-            });
+            let counted = grid.for_each_fluid_pair(
+                &Baseline,
+                &mut counts,
+                |i, j, x_ij, r, a_i, a_j, sum: &mut usize| {
+                    *a_i += 1;
+                    *a_j += 1;
+                    *sum += 1;
+                    pairs.lock().unwrap().push((i.min(j), i.max(j), *x_ij, r, i));
+                },
+                |a, b| a + b,
+            );
             let mut pairs = pairs.into_inner().unwrap();
+            assert_eq!(counted, pairs.len(), "the tasks' totals add up to every pair");
             pairs.sort_by_key(|p| (p.0, p.1));
             let mut expected = Vec::new();
             for i in 0..n_fluid {

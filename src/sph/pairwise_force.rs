@@ -110,20 +110,14 @@ impl Pairwise {
             / (2.0 * D as f64 * dx.powi(D as i32))
     }
 
-    /// eq. 39 over m_i: the acceleration of particle i of mass m_i from neighbour j.
+    /// Eq. 39: the force on particle i from neighbour j at x_ij = x_i - x_j, |x_ij| = r.
     #[inline]
-    pub fn pair_acceleration<const D: usize>(
-        &self,
-        is_wall: bool,
-        x_ij: &SVector<f64, D>,
-        r: f64,
-        m_i: f64,
-    ) -> SVector<f64, D> {
+    pub fn pair_force<const D: usize>(&self, is_wall: bool, x_ij: &SVector<f64, D>, r: f64) -> SVector<f64, D> {
         if !(r > 0.0 && r <= self.range) {
             return SVector::zeros();
         }
         let s = if is_wall { self.wall } else { self.fluid };
-        x_ij * (s * profile(r, self.range) / (r * m_i))
+        x_ij * (s * profile(r, self.range) / r)
     }
 }
 

@@ -156,9 +156,10 @@ pub struct Neighbourhood<'a, const D: usize> {
 }
 
 impl<const D: usize> Neighbourhood<'_, D> {
-    /// V_j = m_j / rho_j.
+    /// V_j = m_j (1 / rho_j), as the solver's neighbour record holds it (the same bits when the
+    /// first gather runs inside the renormalisation's).
     fn volume(&self, j: usize) -> f64 {
-        self.mass[j] / self.density[j]
+        self.mass[j] * (1.0 / self.density[j])
     }
 
     /// Calls `visit(j, x_ij, r, image)` for the images of the liquid particles j within reach of

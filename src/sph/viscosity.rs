@@ -76,17 +76,11 @@ pub fn monaghan_cleary_coefficient<const D: usize>(nu: f64, m_j: f64, approach: 
     2.0 * (D as f64 + 2.0) * nu * m_j * approach * inv_r2_rho
 }
 
-/// Eq. 16, laminar term: m_j nu (rho_i + rho_j)/(rho_i rho_j) (x_ij . grad W)/(r^2 + 0.001 h^2),
-/// written nu (V_j + m_j/rho_i) F r^2/(r^2 + 0.001 h^2) so that no pair divides by a density;
-/// `inv_r2` = 1/(r^2 + 0.001 h^2). Times u_ij gives du_i/dt (Morris et al. 1997).
+/// Eq. 16, laminar term per unit mass of the neighbour: nu (rho_i + rho_j)/(rho_i rho_j)
+/// (x_ij . grad W)/(r^2 + 0.001 h^2), written nu (1/rho_i + 1/rho_j) F r^2/(r^2 + 0.001 h^2),
+/// the same from either side of the pair; `inv_r2` = 1/(r^2 + 0.001 h^2). Times m_j u_ij gives
+/// du_i/dt (Morris et al. 1997).
 #[inline]
-pub fn laminar_viscosity_coefficient(
-    nu: f64,
-    v_j: f64,
-    m_j_over_rho_i: f64,
-    gradient_factor: f64,
-    r: f64,
-    inv_r2: f64,
-) -> f64 {
-    nu * (v_j + m_j_over_rho_i) * gradient_factor * r * r * inv_r2
+pub fn laminar_viscosity_coefficient(nu: f64, inv_density_sum: f64, gradient_factor: f64, r: f64, inv_r2: f64) -> f64 {
+    nu * inv_density_sum * gradient_factor * r * r * inv_r2
 }
