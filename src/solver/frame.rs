@@ -204,7 +204,29 @@ impl<const D: usize> TankFrame<D> {
     /// dg/dt = -w x g, by which the potential energy -m g . x changes at a fixed x (eq. 82).
     #[inline]
     pub fn tank_motion_power(&self, position: &SVector<f64, D>, velocity: &SVector<f64, D>) -> f64 {
-        let inertial = velocity.dot(&self.inertial_acceleration(position, velocity));
+        self.power_with(position, velocity, &self.inertial_acceleration(position, velocity))
+    }
+
+    /// g plus the inertial acceleration at a particle, and while it settles the hold.
+    #[inline]
+    pub fn body_acceleration(&self, position: &SVector<f64, D>, velocity: &SVector<f64, D>) -> SVector<f64, D> {
+        self.body_with(position, velocity, &self.inertial_acceleration(position, velocity))
+    }
+
+    /// `body_acceleration` and `tank_motion_power` at once, the inertial acceleration taken once.
+    #[inline]
+    pub fn body_acceleration_and_power(
+        &self,
+        position: &SVector<f64, D>,
+        velocity: &SVector<f64, D>,
+    ) -> (SVector<f64, D>, f64) {
+        let inertial = self.inertial_acceleration(position, velocity);
+        (self.body_with(position, velocity, &inertial), self.power_with(position, velocity, &inertial))
+    }
+
+    #[inline]
+    fn power_with(&self, position: &SVector<f64, D>, velocity: &SVector<f64, D>, inertial: &SVector<f64, D>) -> f64 {
+        let inertial = velocity.dot(inertial);
         match &self.rotation {
             Some(rotation) => {
                 inertial + rotation.angular_velocity.cross(&to_world(&self.gravity)).dot(&to_world(position))
@@ -213,10 +235,14 @@ impl<const D: usize> TankFrame<D> {
         }
     }
 
-    /// g plus the inertial acceleration at a particle, and while it settles the hold.
     #[inline]
-    pub fn body_acceleration(&self, position: &SVector<f64, D>, velocity: &SVector<f64, D>) -> SVector<f64, D> {
-        let body = self.gravity + self.inertial_acceleration(position, velocity);
+    fn body_with(
+        &self,
+        position: &SVector<f64, D>,
+        velocity: &SVector<f64, D>,
+        inertial: &SVector<f64, D>,
+    ) -> SVector<f64, D> {
+        let body = self.gravity + inertial;
         match &self.hold {
             Some(hold) => body + holding_acceleration(hold, &body, &self.gravity, position, velocity),
             None => body,

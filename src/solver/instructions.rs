@@ -37,7 +37,9 @@ impl Instructions {
             pulp::Arch::V4(_) => "AVX-512",
             #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
             pulp::Arch::V3(_) => "AVX2 with FMA",
-            _ => "baseline",
+            pulp::Arch::Scalar => "baseline",
+            // another CPU family's vector set (pulp's Arch is non-exhaustive)
+            _ => "the CPU's vector instructions",
         }
     }
 

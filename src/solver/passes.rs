@@ -921,8 +921,9 @@ fn fluid_rates<const D: usize>(
             rates.wall_moment += arm.cross(&to_world(&(-acc * m_i)));
         },
     );
-    rates.acceleration += frame.body_acceleration(&x_i, &u_i);
-    rates.power.tank_motion = frame.tank_motion_power(&x_i, &u_i);
+    let (body, tank_motion) = frame.body_acceleration_and_power(&x_i, &u_i);
+    rates.acceleration += body;
+    rates.power.tank_motion = tank_motion;
     if config.csf.is_some() {
         let a_csf = scratch.csf.acceleration[i];
         rates.acceleration += a_csf;
