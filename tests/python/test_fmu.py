@@ -113,6 +113,18 @@ def threads():
         return next(int(line.split()[1]) for line in status if line.startswith("Threads:"))
 
 
+def threads_settled(quiet=0.05, timeout=2.0):
+    """The thread count once it has held for `quiet` s (or after `timeout` s): read at once
+    after a run, it may still count a joined thread the kernel has not yet taken off."""
+    deadline = time.monotonic() + timeout
+    n, since = threads(), time.monotonic()
+    while time.monotonic() - since < quiet and time.monotonic() < deadline:
+        time.sleep(0.001)
+        if (m := threads()) != n:
+            n, since = m, time.monotonic()
+    return n
+
+
 def threads_settling_at(expected, timeout=2.0):
     """The thread count once it reaches `expected`, or after `timeout` s: a joined thread has
     finished, but the kernel takes it off the process's list a moment later."""
@@ -242,7 +254,7 @@ def test_two_instances_side_by_side_match_their_single_runs(unzipped):
 def test_loading_and_unloading_twenty_times_leaves_no_thread(fmu_path):
     table = surge_table([0.0, 1.0, 0.0])
     simulate(fmu_path, table)
-    before = threads()
+    before = threads_settled()
     for _ in range(20):
         simulate(fmu_path, table)
     assert threads_settling_at(before) == before
