@@ -163,6 +163,11 @@ impl Simulation {
 }
 
 fn restore_state<const D: usize>(solver: &mut Solver<D>, state: &State<D>) -> Result<(), SnapshotMismatch> {
+    if !state.lengths_agree() {
+        return Err(SnapshotMismatch(
+            "its per-particle arrays' lengths do not agree (another version's state?)".into(),
+        ));
+    }
     let (saved, current) = (&state.particles, &solver.state().particles);
     if (saved.n_fluid, saved.len()) != (current.n_fluid, current.len()) {
         return Err(SnapshotMismatch(format!(
@@ -175,4 +180,26 @@ fn restore_state<const D: usize>(solver: &mut Solver<D>, state: &State<D>) -> Re
     }
     solver.set_state(state.clone());
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::SVector;
+
+    /// A snapshot whose arrays disagree in length is refused with a reason, and the state is
+    /// left as it was; the snapshot as taken is put back.
+    #[test]
+    fn a_snapshot_of_disagreeing_lengths_is_refused() {
+        let mut sim = Simulation::unsettled(&Scene::default()).unwrap();
+        let good = sim.snapshot();
+        let mut bad = good.clone();
+        let DimensionedState::Two(state) = &mut bad.0 else { unreachable!("the default scene is 2D") };
+        assert!(state.lengths_agree());
+        state.particles.velocity.push(SVector::zeros());
+        let refused = sim.restore(&bad).unwrap_err().to_string();
+        assert!(refused.contains("lengths do not agree"), "{refused}");
+        assert_eq!(sim.snapshot(), good);
+        sim.restore(&good).unwrap();
+    }
 }

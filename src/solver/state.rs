@@ -104,3 +104,16 @@ pub struct State<const D: usize> {
     /// The works of each term since t = 0 (eq. 75).
     pub budget: Budget,
 }
+
+impl<const D: usize> State<D> {
+    /// Whether every per-particle array has its length: the particles' count for positions,
+    /// densities, pressures and masses, the liquid's for velocities, accelerations and
+    /// diffusion rates. A state deserialised from other bytes (another version's, say) may not.
+    pub fn lengths_agree(&self) -> bool {
+        let p = &self.particles;
+        let (n, nf) = (p.len(), p.n_fluid);
+        let all = [p.density.len(), p.pressure.len(), p.mass.len()];
+        let liquid = [p.velocity.len(), self.acceleration.len(), self.diffusion.len(), self.diffusion_previous.len()];
+        nf <= n && all.iter().all(|&l| l == n) && liquid.iter().all(|&l| l == nf)
+    }
+}
