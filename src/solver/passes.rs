@@ -20,6 +20,7 @@ use crate::solver::budget::Terms;
 use crate::solver::config::Config;
 use crate::solver::frame::{TankFrame, TankKinematics, to_world};
 use crate::solver::geometry;
+use crate::solver::instructions::Instructions;
 use crate::solver::particles::Particles;
 use crate::solver::state::{Loads, State};
 use crate::sph::boundary::{WallState, WallSums};
@@ -332,7 +333,8 @@ fn continuity_at_midstep<const D: usize>(config: &Config<D>, p: &Particles<D>, s
             },
         )
     });
-    grid.fluid_slots_to_particles(by_slot, &mut scratch.continuity_rate);
+    let continuity_rate = &mut scratch.continuity_rate;
+    grid.fluid_slots_to_particles(by_slot, |i, rate| continuity_rate[i] = *rate);
 }
 
 /// The internal energy m e(rho) that a density change by continuity and by diffusion puts in,
@@ -406,8 +408,9 @@ pub(super) fn evaluate<const D: usize>(
     if let Some(csf) = &config.csf {
         surface_tension_pass(config, csf, p, scratch);
     }
+    let terms = PairTerms::of(config);
     let mut by_slot = std::mem::take(&mut scratch.pair_rates);
-    let pair_power = fluid_pair_rates(config, scratch, &mut by_slot);
+    let pair_power = fluid_pair_rates(&terms, &config.instructions, scratch, &mut by_slot);
     let mut partials = std::mem::take(&mut scratch.partials);
     let scratch_view: &Scratch<D> = scratch;
     let instructions = config.instructions;
@@ -417,7 +420,7 @@ pub(super) fn evaluate<const D: usize>(
         .fold_chunks(TOTALS_CHUNK, Totals::default, |mut totals, (slot, rates)| {
             let r = instructions.run(
                 #[inline(always)]
-                || fluid_rates(config, &frame, p, scratch_view, slot, rates),
+                || fluid_rates(config, &terms, &frame, p, scratch_view, slot, rates),
             );
             (rates.acceleration, rates.diffusion) = (r.acceleration, r.diffusion);
             totals.add(p.mass[scratch_view.grid.fluid_particle(slot)], &r);
@@ -426,10 +429,9 @@ pub(super) fn evaluate<const D: usize>(
         .collect_into_vec(&mut partials);
     let Totals { loads, mut power } = partials.iter().fold(Totals::default(), Totals::merged);
     power.add_scaled(1.0, &pair_power);
-    for (slot, rates) in by_slot.iter().enumerate() {
-        let i = scratch.grid.fluid_particle(slot);
-        (state.acceleration[i], state.diffusion[i]) = (rates.acceleration, rates.diffusion);
-    }
+    scratch.grid.fluid_slots_to_particles(&by_slot, |i, rates| {
+        (state.acceleration[i], state.diffusion[i]) = (rates.acceleration, rates.diffusion)
+    });
     scratch.pair_rates = by_slot;
     scratch.partials = partials;
     state.loads = loads;
@@ -816,13 +818,19 @@ impl<const D: usize> Default for PairRates<D> {
 /// given to both (its terms are symmetric: the coefficients with the masses swapped, and
 /// psi_ji = -psi_ij), into `by_slot` in the grid's slot order. Returns the pairs' powers, each
 /// times its particle's mass.
-fn fluid_pair_rates<const D: usize>(config: &Config<D>, scratch: &Scratch<D>, by_slot: &mut [PairRates<D>]) -> Terms {
-    let terms = PairTerms::of(config);
+fn fluid_pair_rates<const D: usize>(
+    terms: &PairTerms<D>,
+    instructions: &Instructions,
+    scratch: &Scratch<D>,
+    by_slot: &mut [PairRates<D>],
+) -> Terms {
+    // a copy for the move closure (see PairTerms)
+    let terms = *terms;
     let (neighbours, gradients) = (scratch.neighbours.as_slice(), scratch.divergence_free_gradients.as_slice());
     let laminar = terms.laminar;
     by_slot.fill(PairRates::default());
     scratch.grid.for_each_fluid_pair(
-        &config.instructions,
+        instructions,
         by_slot,
         #[inline(always)]
         move |i, j, x_ij, r, a_i, a_j, power: &mut Terms| {
@@ -876,14 +884,14 @@ fn fluid_pair_rates<const D: usize>(config: &Config<D>, scratch: &Scratch<D>, by
 #[inline(always)]
 fn fluid_rates<const D: usize>(
     config: &Config<D>,
+    terms: &PairTerms<D>,
     frame: &TankFrame<D>,
     p: &Particles<D>,
     scratch: &Scratch<D>,
     slot: usize,
     pairs: &PairRates<D>,
 ) -> Rates<D> {
-    let nf = p.n_fluid;
-    let terms = PairTerms::of(config);
+    let (nf, terms) = (p.n_fluid, *terms);
     let (neighbours, wall_normals) = (scratch.neighbours.as_slice(), scratch.wall_normals.as_slice());
     let grid = &scratch.grid;
     let i = grid.fluid_particle(slot);

@@ -26,6 +26,8 @@ pub trait Dispatch: Sync {
 /// Slots a scan filters at a time, on the stack. A run of the stencil's 3 cells holds about
 /// 3 (2h/dx)^D candidates: 24 in 2D and 68 in 3D at h = 1.414 dx, 48 in 2D at 2 dx.
 const SCAN_CHUNK: usize = 32;
+// A chunk's hits are the bits of a u32.
+const _: () = assert!(SCAN_CHUNK <= 32);
 
 #[derive(Clone, Debug)]
 pub struct CellGrid<const D: usize> {
@@ -412,10 +414,10 @@ impl<const D: usize> CellGrid<D> {
         &self.sorted_position[slot]
     }
 
-    /// Writes each fluid slot's value of `by_slot` into `by_particle` at its particle's index.
-    pub fn fluid_slots_to_particles<T: Copy>(&self, by_slot: &[T], by_particle: &mut [T]) {
+    /// Hands each fluid slot's value of `by_slot` to `put` with its particle's index.
+    pub fn fluid_slots_to_particles<T>(&self, by_slot: &[T], mut put: impl FnMut(usize, &T)) {
         for (slot, value) in by_slot.iter().enumerate() {
-            by_particle[self.sorted[slot] as usize] = *value;
+            put(self.sorted[slot] as usize, value);
         }
     }
 
@@ -426,7 +428,7 @@ impl<const D: usize> CellGrid<D> {
     }
 
     /// Visits the slots within the support of x (already moved to the slots' periodic image),
-    /// in slot order. Per chunk of slots, the distances and the hits' packing run free of
+    /// in slot order. Per chunk of slots, the distances and the hits' mask run free of
     /// branches, and only the hits reach `visit`. A branch per candidate is mispredicted once the
     /// particles leave the lattice: 65 % of the stencil's candidates lie outside the support in
     /// 2D, 84 % in 3D, in no order a predictor learns. The hits keep their order and their bits.
@@ -450,16 +452,18 @@ impl<const D: usize> CellGrid<D> {
             for (r2, x_j) in r2.iter_mut().zip(&self.sorted_position[start..end]) {
                 *r2 = (x - x_j).norm_squared();
             }
-            let mut hits = [0u32; SCAN_CHUNK];
-            let mut n_hits = 0;
+            // One bit per candidate within the support: the comparisons vectorise, and the
+            // hits are then taken lowest bit first, in slot order.
+            let mut hits = 0u32;
             for (k, &r2) in r2[..end - start].iter().enumerate() {
-                hits[n_hits] = k as u32;
-                n_hits += usize::from(r2 < self.support2);
+                hits |= u32::from(r2 < self.support2) << k;
             }
-            for &k in &hits[..n_hits] {
-                let slot = start + k as usize;
+            while hits != 0 {
+                let k = hits.trailing_zeros() as usize;
+                hits &= hits - 1;
+                let slot = start + k;
                 let x_ij = x - self.sorted_position[slot];
-                visit(slot, x_ij, r2[k as usize].sqrt());
+                visit(slot, x_ij, r2[k].sqrt());
             }
             start = end;
         }
@@ -664,7 +668,7 @@ mod tests {
                 assert!((x_ij * sign - d).norm() < 1e-12 && (r - d.norm()).abs() < 1e-12);
             }
             let mut by_particle = vec![0usize; n_fluid];
-            grid.fluid_slots_to_particles(&counts, &mut by_particle);
+            grid.fluid_slots_to_particles(&counts, |i, count| by_particle[i] = *count);
             for (i, count) in by_particle.iter().enumerate() {
                 assert_eq!(*count, expected.iter().filter(|(a, b, _)| *a == i || *b == i).count());
             }
