@@ -56,6 +56,9 @@ struct Options {
     /// The acoustic CFL factor of eq. 60 in every case (the scenes' default, 0.75, when absent).
     #[arg(long)]
     cfl: Option<f64>,
+    /// The smoothing length over the spacing in every case (the scenes' 2 when absent).
+    #[arg(long)]
+    h_over_dx: Option<f64>,
     /// The initial tilt's amplitude, a fraction of the tank length.
     #[arg(long, default_value_t = 0.02)]
     amplitude: f64,
@@ -89,7 +92,7 @@ enum Operator {
     MonaghanCleary,
 }
 
-/// The scene's numerics with the options' forms, delta and CFL factor.
+/// The scene's numerics with the options' forms, delta, CFL factor and h / dx.
 fn with_numerics(s: &mut Scene, options: &Options) {
     if let Some(delta) = options.delta {
         s.numerics.delta = delta;
@@ -103,6 +106,9 @@ fn with_numerics(s: &mut Scene, options: &Options) {
     }
     if let Some(cfl) = options.cfl {
         s.numerics.cfl = cfl;
+    }
+    if let Some(h_over_dx) = options.h_over_dx {
+        s.numerics.h_over_dx = h_over_dx;
     }
     s.numerics.artificial_viscosity = match options.artificial_viscosity {
         Form::Monaghan => ArtificialViscosity::Monaghan,
