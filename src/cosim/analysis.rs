@@ -50,7 +50,8 @@ fn golden(mut lo: f64, mut hi: f64, f: impl Fn(f64) -> f64) -> f64 {
 
 /// Angular frequency and damping ratio of a damped oscillation
 /// v = exp(-zeta omega t)(a cos omega t + b sin omega t) + c, by least squares started from
-/// the zero-crossing period.
+/// the zero-crossing period. A growing oscillation reads a negative zeta (the search spans
+/// -0.3 to 0.3), so that a bar on the damping cannot pass a mode that the scheme feeds.
 pub fn damped_frequency(t: &[f64], v: &[f64]) -> Option<(f64, f64)> {
     let guess = 2.0 * std::f64::consts::PI / period_from_crossings(t, v)?;
     let residual = |omega: f64, lambda: f64| {
@@ -63,7 +64,7 @@ pub fn damped_frequency(t: &[f64], v: &[f64]) -> Option<(f64, f64)> {
         })
         .map_or(f64::INFINITY, |(_, r)| r)
     };
-    let best_lambda = |omega: f64| golden(0.0, 0.3 * omega, |l| residual(omega, l));
+    let best_lambda = |omega: f64| golden(-0.3 * omega, 0.3 * omega, |l| residual(omega, l));
     let omega = golden(0.85 * guess, 1.15 * guess, |w| residual(w, best_lambda(w)));
     Some((omega, best_lambda(omega) / omega))
 }
@@ -193,6 +194,15 @@ mod tests {
         let a: Vec<f64> =
             periods.iter().map(|&ti| 2.0 * (omega * ti - 1.0).sin() + 0.5 * (2.0 * omega * ti).sin()).collect();
         assert!((amplitude_at(&periods, &a, omega, 0.0).unwrap() - 2.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_growing_sinusoid_reads_a_negative_damping_ratio() {
+        let t: Vec<f64> = (0..400).map(|k| k as f64 * 0.01).collect();
+        let (omega, zeta) = (7.0, -0.005);
+        let v: Vec<f64> = t.iter().map(|&ti| 0.3 + (-zeta * omega * ti).exp() * (omega * ti + 0.4).cos()).collect();
+        let (w, z) = damped_frequency(&t, &v).unwrap();
+        assert!((w / omega - 1.0).abs() < 1e-6 && (z / zeta - 1.0).abs() < 1e-4, "{w} {z}");
     }
 
     #[test]
