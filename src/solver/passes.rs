@@ -745,7 +745,7 @@ impl<const D: usize> PairTerms<D> {
 
     /// Particle i's side of the pair: its acceleration from neighbour j of mass m_j, with
     /// x_ij, u_ij and u_i seen from i; the laminar term only where `laminar_pair`. (The
-    /// pairwise force is `pairwise`'s.)
+    /// pairwise force is apart: `fluid_pair_rates`, `pairwise_from_wall`.)
     #[inline(always)]
     fn side(
         &self,
@@ -779,20 +779,19 @@ impl<const D: usize> PairTerms<D> {
         side
     }
 
-    /// Eq. 39 on particle i of mass m_i from neighbour j (a wall particle where `wall`), as
-    /// an acceleration, and its power u_i . a; zero when the pairwise force is off.
+    /// Eq. 39 on liquid particle i of mass m_i from wall particle w at x_iw, as an
+    /// acceleration, and its power u_i . a; zero when the pairwise force is off.
     #[inline(always)]
-    fn pairwise(
+    fn pairwise_from_wall(
         &self,
-        wall: bool,
-        x_ij: &SVector<f64, D>,
+        x_iw: &SVector<f64, D>,
         r: f64,
         u_i: &SVector<f64, D>,
         m_i: f64,
     ) -> (SVector<f64, D>, f64) {
         match &self.pairwise {
             Some(pairwise) => {
-                let a = pairwise.pair_force(wall, x_ij, r) / m_i;
+                let a = pairwise.pair_force(true, x_iw, r) / m_i;
                 (a, u_i.dot(&a))
             }
             None => (SVector::zeros(), 0.0),
@@ -827,7 +826,6 @@ fn fluid_pair_rates<const D: usize>(
     // a copy for the move closure (see PairTerms)
     let terms = *terms;
     let (neighbours, gradients) = (scratch.neighbours.as_slice(), scratch.divergence_free_gradients.as_slice());
-    let laminar = terms.laminar;
     by_slot.fill(PairRates::default());
     scratch.grid.for_each_fluid_pair(
         instructions,
@@ -845,18 +843,19 @@ fn fluid_pair_rates<const D: usize>(
             };
             let s = terms.shared(r, me, n, approach, approach_seen);
             let (m_i, m_j) = (me.mass, n.mass);
-            let side_i = terms.side(&s, x_ij, &me.velocity, &u_ij, m_j, laminar);
-            let side_j = terms.side(&s, &-x_ij, &n.velocity, &-u_ij, m_i, laminar);
+            let side_i = terms.side(&s, x_ij, &me.velocity, &u_ij, m_j, terms.laminar);
+            let side_j = terms.side(&s, &-x_ij, &n.velocity, &-u_ij, m_i, terms.laminar);
             a_i.acceleration += side_i.acceleration;
             a_j.acceleration += side_j.acceleration;
             power.pressure += m_i * side_i.pressure + m_j * side_j.pressure;
             power.artificial_viscosity += m_i * side_i.artificial_viscosity + m_j * side_j.artificial_viscosity;
             power.laminar_viscosity += m_i * side_i.laminar_viscosity + m_j * side_j.laminar_viscosity;
-            if terms.pairwise.is_some() {
-                let (a, power_i) = terms.pairwise(false, x_ij, r, &me.velocity, m_i);
-                let (b, power_j) = terms.pairwise(false, &-x_ij, r, &n.velocity, m_j);
+            if let Some(pairwise) = &terms.pairwise {
+                // eq. 39 is antisymmetric: j takes -F exactly
+                let force = pairwise.pair_force(false, x_ij, r);
+                let (a, b) = (force / m_i, -force / m_j);
                 (a_i.acceleration, a_j.acceleration) = (a_i.acceleration + a, a_j.acceleration + b);
-                power.surface_tension += m_i * power_i + m_j * power_j;
+                power.surface_tension += m_i * me.velocity.dot(&a) + m_j * n.velocity.dot(&b);
             }
             if terms.diffusion != DensityDiffusion::Off {
                 let psi = continuity::psi(
@@ -917,7 +916,7 @@ fn fluid_rates<const D: usize>(
             };
             let s = terms.shared(r, &me, n, u_iw.dot(&x_iw), approach_seen);
             let side = terms.side(&s, &x_iw, &u_i, &u_iw, n.mass, terms.laminar_walls);
-            let (pairwise, pairwise_power) = terms.pairwise(true, &x_iw, r, &u_i, m_i);
+            let (pairwise, pairwise_power) = terms.pairwise_from_wall(&x_iw, r, &u_i, m_i);
             let acc = side.acceleration + pairwise;
             rates.power.pressure += side.pressure;
             rates.power.artificial_viscosity += side.artificial_viscosity;
