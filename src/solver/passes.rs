@@ -166,6 +166,7 @@ pub(super) struct Scratch<const D: usize> {
     /// m dE_internal over the drift, [by continuity, by diffusion], of each run of
     /// `TOTALS_CHUNK` liquid particles.
     pub(super) drift_energy: Vec<[f64; 2]>,
+    /// What the renormalisation gives each liquid particle; empty when no pass renormalises.
     pub(super) renormalised: Vec<Renormalised<D>>,
     pub(super) walls: Vec<WallState<D>>,
     /// Eq. 78's divergence-free velocity gradient of each liquid particle and the wall
@@ -195,7 +196,7 @@ impl<const D: usize> Scratch<D> {
             continuity_rate: vec![0.0; nf],
             continuity_by_slot: vec![0.0; nf],
             drift_energy: Vec::with_capacity(nf.div_ceil(TOTALS_CHUNK)),
-            renormalised: vec![Renormalised::default(); nf],
+            renormalised: if config.renormalises() { vec![Renormalised::default(); nf] } else { Vec::new() },
             walls: Vec::with_capacity(n - nf),
             divergence_free_gradients: if config.reconstructed_viscosity {
                 vec![SMatrix::zeros(); nf]
