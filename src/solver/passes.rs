@@ -23,7 +23,7 @@ use crate::solver::geometry;
 use crate::solver::instructions::Instructions;
 use crate::solver::particles::Particles;
 use crate::solver::state::{Loads, State};
-use crate::sph::boundary::{WallState, WallSums};
+use crate::sph::boundary::WallSums;
 use crate::sph::continuity;
 use crate::sph::eos::Tait;
 use crate::sph::kernel::WendlandC2;
@@ -168,7 +168,6 @@ pub(super) struct Scratch<const D: usize> {
     pub(super) drift_energy: Vec<[f64; 2]>,
     /// What the renormalisation gives each liquid particle; empty when no pass renormalises.
     pub(super) renormalised: Vec<Renormalised<D>>,
-    pub(super) walls: Vec<WallState<D>>,
     /// Eq. 78's divergence-free velocity gradient of each liquid particle and the wall
     /// particles' normals out of the tank; empty when it is off.
     divergence_free_gradients: Vec<SMatrix<f64, D, D>>,
@@ -197,7 +196,6 @@ impl<const D: usize> Scratch<D> {
             continuity_by_slot: vec![0.0; nf],
             drift_energy: Vec::with_capacity(nf.div_ceil(TOTALS_CHUNK)),
             renormalised: if config.renormalises() { vec![Renormalised::default(); nf] } else { Vec::new() },
-            walls: Vec::with_capacity(n - nf),
             divergence_free_gradients: if config.reconstructed_viscosity {
                 vec![SMatrix::zeros(); nf]
             } else {
@@ -229,7 +227,6 @@ impl<const D: usize> Scratch<D> {
             + bytes(&self.continuity_by_slot)
             + bytes(&self.drift_energy)
             + bytes(&self.renormalised)
-            + bytes(&self.walls)
             + bytes(&self.divergence_free_gradients)
             + bytes(&self.wall_normals)
             + bytes(&self.neighbours)
@@ -448,43 +445,41 @@ fn extrapolate_walls<const D: usize>(
     scratch: &mut Scratch<D>,
 ) {
     let nf = p.n_fluid;
-    let (kernel, grid, velocities) = (&config.kernel, &scratch.grid, &scratch.velocities);
+    let (kernel, grid, instructions) = (&config.kernel, &scratch.grid, config.instructions);
     // the pairwise force's cohesion the walls do not match (pairwise_force.rs, walls)
     let pressure_offset = config.pairwise.map_or(0.0, |pairwise| pairwise.wall_pressure_offset::<D>(config.dx));
-    let pr: &Particles<D> = p;
-    let instructions = config.instructions;
-    (nf..pr.len())
-        .into_par_iter()
-        .map(|w| {
-            let x_w = &pr.position[w];
-            let sums = instructions.run(
-                #[inline(always)]
-                || {
-                    let mut sums = WallSums::default();
-                    grid.for_each_fluid_neighbour(
-                        &pr.position,
-                        x_w,
-                        #[inline(always)]
-                        |f, x_wf, r| {
-                            sums.add(kernel.value(r), pr.pressure[f], pr.density[f], &x_wf, &velocities[f]);
-                        },
-                    );
-                    sums
-                },
-            );
-            sums.finish(
-                &frame.body_acceleration(x_w, &SVector::zeros()),
-                &config.eos,
-                config.wall_slip,
-                pressure_offset,
-            )
-        })
-        .collect_into_vec(&mut scratch.walls);
-    for (k, wall) in scratch.walls.iter().enumerate() {
-        p.pressure[nf + k] = wall.pressure;
-        p.density[nf + k] = wall.density;
-        scratch.velocities[nf + k] = wall.velocity;
-    }
+    // The walls' values are written in place beside the liquid's that they are made of.
+    let positions = &p.position;
+    let (liquid_pressure, wall_pressure) = p.pressure.split_at_mut(nf);
+    let (liquid_density, wall_density) = p.density.split_at_mut(nf);
+    let (liquid_velocity, wall_velocity) = scratch.velocities.split_at_mut(nf);
+    let (liquid_pressure, liquid_density, liquid_velocity) = (&*liquid_pressure, &*liquid_density, &*liquid_velocity);
+    let walls = wall_pressure.par_iter_mut().zip(wall_density.par_iter_mut()).zip(wall_velocity.par_iter_mut());
+    walls.enumerate().for_each(|(k, ((pressure, density), velocity))| {
+        let x_w = &positions[nf + k];
+        let sums = instructions.run(
+            #[inline(always)]
+            || {
+                let mut sums = WallSums::default();
+                grid.for_each_fluid_neighbour(
+                    positions,
+                    x_w,
+                    #[inline(always)]
+                    |f, x_wf, r| {
+                        sums.add(kernel.value(r), liquid_pressure[f], liquid_density[f], &x_wf, &liquid_velocity[f]);
+                    },
+                );
+                sums
+            },
+        );
+        let wall = sums.finish(
+            &frame.body_acceleration(x_w, &SVector::zeros()),
+            &config.eos,
+            config.wall_slip,
+            pressure_offset,
+        );
+        (*pressure, *density, *velocity) = (wall.pressure, wall.density, wall.velocity);
+    });
 }
 
 /// L_i and the renormalised density gradient of each liquid particle, over liquid neighbours,
