@@ -1,14 +1,15 @@
 //! The passes of one force evaluation and one step, in the order the step runs them. Each pass
-//! gathers per particle over its neighbours, except the continuity pass and the force pass's
-//! liquid pairs, which visit each pair of liquid particles once in a fixed order of tasks and
-//! give its terms to both; so results do not depend on the thread count.
+//! gathers per particle over its neighbours, except the continuity pass, the force pass's liquid
+//! pairs and the renormalisation without the CSF, which visit each pair of liquid particles once
+//! in a fixed order of tasks and give its terms to both; so results do not depend on the thread
+//! count.
 //!
 //! | pass | computes | terms (docs/formulation.md) |
 //! | --- | --- | --- |
 //! | `drift` | predicted velocities u_p, the continuity rate at mid-step, densities and positions at the end of the step | eqs. 18, 61-62 |
 //! | `evaluate`: pressures | p of each liquid particle | eq. 15 |
 //! | `extrapolate_walls` | wall pressure, density and no-slip velocity | eqs. 48-49 (Adami et al. 2012) |
-//! | `renormalise` | L_i and the renormalised density gradients; with eq. 78 the velocity gradients' divergence-free part; with the CSF its normals, in the same gather | eqs. 20-21, 25, 78 |
+//! | `renormalise` | L_i and the renormalised density gradients; with eq. 78 the velocity gradients' divergence-free part; with the CSF its normals, in the same gather (each liquid pair once without it) | eqs. 20-21, 25, 78 |
 //! | `surface_tension_pass` | the CSF normals (where `renormalise` does not run), their smoothing near the surface, the CSF acceleration | eqs. 25-36, 40 |
 //! | `fluid_pair_rates` | pressure, artificial and laminar viscosity, pairwise force and density diffusion of each liquid pair, once for both | eqs. 16-17, 19, 39, 50, 78-79 |
 //! | `fluid_rates` | the same terms from the wall neighbours, body force, surface tension, the 2D side walls' friction and the wall model, the loads on the tank | eqs. 16-17, 39, 44, 50, 66, 76-79 |
@@ -166,8 +167,10 @@ pub(super) struct Scratch<const D: usize> {
     /// m dE_internal over the drift, [by continuity, by diffusion], of each run of
     /// `TOTALS_CHUNK` liquid particles.
     pub(super) drift_energy: Vec<[f64; 2]>,
-    /// What the renormalisation gives each liquid particle; empty when no pass renormalises.
+    /// What the renormalisation gives each liquid particle, with the CSF; empty otherwise.
     pub(super) renormalised: Vec<Renormalised<D>>,
+    /// The renormalisation's sums in the grid's slot order, without the CSF; empty otherwise.
+    renormalisation_sums: Vec<renormalisation::Sums<D>>,
     /// Eq. 78's divergence-free velocity gradient of each liquid particle and the wall
     /// particles' normals out of the tank; empty when it is off.
     divergence_free_gradients: Vec<SMatrix<f64, D, D>>,
@@ -195,7 +198,16 @@ impl<const D: usize> Scratch<D> {
             continuity_rate: vec![0.0; nf],
             continuity_by_slot: vec![0.0; nf],
             drift_energy: Vec::with_capacity(nf.div_ceil(TOTALS_CHUNK)),
-            renormalised: if config.renormalises() { vec![Renormalised::default(); nf] } else { Vec::new() },
+            renormalised: if config.renormalises() && config.csf.is_some() {
+                vec![Renormalised::default(); nf]
+            } else {
+                Vec::new()
+            },
+            renormalisation_sums: if config.renormalises() && config.csf.is_none() {
+                vec![renormalisation::Sums::default(); nf]
+            } else {
+                Vec::new()
+            },
             divergence_free_gradients: if config.reconstructed_viscosity {
                 vec![SMatrix::zeros(); nf]
             } else {
@@ -227,6 +239,7 @@ impl<const D: usize> Scratch<D> {
             + bytes(&self.continuity_by_slot)
             + bytes(&self.drift_energy)
             + bytes(&self.renormalised)
+            + bytes(&self.renormalisation_sums)
             + bytes(&self.divergence_free_gradients)
             + bytes(&self.wall_normals)
             + bytes(&self.neighbours)
@@ -484,8 +497,59 @@ fn extrapolate_walls<const D: usize>(
 
 /// L_i and the renormalised density gradient of each liquid particle, over liquid neighbours,
 /// and with eq. 78 the divergence-free part of its velocity gradient; with the CSF also its
-/// normals (eq. 25, over liquid and wall neighbours) into `scratch.csf.normals`.
+/// normals (eq. 25, over liquid and wall neighbours) into `scratch.csf.normals`. The CSF's
+/// normals need every neighbour of each particle, and the renormalisation rides along their
+/// gather; without them it visits each liquid pair once.
 fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &mut Scratch<D>) {
+    if config.csf.is_some() { renormalise_with_normals(config, p, scratch) } else { renormalise_pairs(config, scratch) }
+}
+
+/// `renormalise` without the CSF: each liquid pair once (`CellGrid::for_each_fluid_pair`). B's
+/// term x_ij x_ij^T F is the same from both sides, and the density and velocity differences
+/// change sign with x_ij, so each side takes `Sums::add` with the other's volume: the terms of
+/// its own gather, summed in the walk's order. The sums, kept in slot order, are finished in
+/// place and handed to the particles.
+fn renormalise_pairs<const D: usize>(config: &Config<D>, scratch: &mut Scratch<D>) {
+    let (kernel, velocity, neighbours) = (config.kernel, config.reconstructed_viscosity, scratch.neighbours.as_slice());
+    let by_slot = &mut scratch.renormalisation_sums;
+    by_slot.fill(renormalisation::Sums::default());
+    scratch.grid.for_each_fluid_pair(
+        &config.instructions,
+        by_slot,
+        #[inline(always)]
+        |i, j, x_ij, r, sums_i, sums_j, _: &mut ()| {
+            let (me, n, f) = (&neighbours[i], &neighbours[j], kernel.gradient_factor(r));
+            sums_i.add(x_ij, f, n.volume(), me.density, n.density);
+            sums_j.add(&-x_ij, f, me.volume(), n.density, me.density);
+            if velocity {
+                sums_i.add_velocity(x_ij, f, n.volume(), &(n.velocity - me.velocity));
+                sums_j.add_velocity(&-x_ij, f, me.volume(), &(me.velocity - n.velocity));
+            }
+        },
+        |_, _| (),
+    );
+    // in place: the density gradient renormalised, the velocity gradient's divergence-free part
+    by_slot.par_iter_mut().for_each(|sums| {
+        let l = renormalisation::matrix(sums);
+        sums.density_gradient = l * sums.density_gradient;
+        if velocity {
+            sums.velocity_gradient = viscosity::divergence_free_part(&renormalisation::velocity_gradient(sums, &l));
+        }
+    });
+    let diffusion = config.density_diffusion == DensityDiffusion::Renormalised;
+    let (neighbours, gradients) = (&mut scratch.neighbours, &mut scratch.divergence_free_gradients);
+    scratch.grid.fluid_slots_to_particles(by_slot, |i, sums| {
+        if diffusion {
+            neighbours[i].density_gradient = sums.density_gradient;
+        }
+        if velocity {
+            gradients[i] = sums.velocity_gradient;
+        }
+    });
+}
+
+/// `renormalise` with the CSF's normals, in one gather per particle.
+fn renormalise_with_normals<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &mut Scratch<D>) {
     let (kernel, grid, neighbours) = (config.kernel, &scratch.grid, scratch.neighbours.as_slice());
     let (velocity, csf, nf) = (config.reconstructed_viscosity, config.csf.as_ref(), p.n_fluid);
     let (csf_nb, instructions) = (csf_neighbourhood(config, p, grid), config.instructions);

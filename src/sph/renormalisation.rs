@@ -56,12 +56,17 @@ impl<const D: usize> Default for Renormalised<D> {
 }
 
 pub fn finish<const D: usize>(sums: &Sums<D>) -> Renormalised<D> {
-    let l = linalg::inverse(&sums.b, SINGULAR_DETERMINANT).unwrap_or_else(SMatrix::identity);
+    let l = matrix(sums);
     Renormalised {
         l,
         density_gradient: l * sums.density_gradient,
         min_eigenvalue: linalg::min_eigenvalue_symmetric(&sums.b),
     }
+}
+
+/// L_i = B_i^{-1} (eq. 21), the identity where B_i is singular.
+pub fn matrix<const D: usize>(sums: &Sums<D>) -> SMatrix<f64, D, D> {
+    linalg::inverse(&sums.b, SINGULAR_DETERMINANT).unwrap_or_else(SMatrix::identity)
 }
 
 /// The renormalised velocity gradient, (grad u)_ab = d u_a / d x_b, of sums whose L is `l`.
