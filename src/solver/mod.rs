@@ -4,9 +4,9 @@
 //! Per step: predict velocities; one neighbour pass at mid-step for the continuity rate; drift
 //! positions and densities; rebuild the cells; one pass for renormalisation and walls; one pass
 //! for the accelerations, the density diffusion and the loads on the tank; correct.
-//! Every pass gathers per particle, except the continuity pass, the accelerations' liquid pairs
-//! and, without the CSF, the renormalisation, which take each liquid pair once in a fixed order
-//! of tasks (`CellGrid::for_each_fluid_pair`), so results do not depend on the thread count.
+//! Every pass gathers per particle, except the continuity pass, the renormalisation and the
+//! accelerations' liquid pairs, which take each liquid pair once in a fixed order of tasks
+//! (`CellGrid::for_each_fluid_pair`), so results do not depend on the thread count.
 //!
 //! `run::simulation::Simulation` is the one stepping path, whatever the dimension; `Solver::<D>`
 //! is the lower entry for a study that reads the particles, and refuses a scene of another

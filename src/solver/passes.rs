@@ -1,16 +1,15 @@
 //! The passes of one force evaluation and one step, in the order the step runs them. Each pass
-//! gathers per particle over its neighbours, except the continuity pass, the force pass's liquid
-//! pairs and the renormalisation without the CSF, which visit each pair of liquid particles once
-//! in a fixed order of tasks and give its terms to both; so results do not depend on the thread
-//! count.
+//! gathers per particle over its neighbours, except the continuity pass, the renormalisation and
+//! the force pass's liquid pairs, which visit each pair of liquid particles once in a fixed order
+//! of tasks and give its terms to both; so results do not depend on the thread count.
 //!
 //! | pass | computes | terms (docs/formulation.md) |
 //! | --- | --- | --- |
 //! | `drift` | predicted velocities u_p, the continuity rate at mid-step, densities and positions at the end of the step | eqs. 18, 61-62 |
 //! | `evaluate`: pressures | p of each liquid particle | eq. 15 |
 //! | `extrapolate_walls` | wall pressure, density and no-slip velocity | eqs. 48-49 (Adami et al. 2012) |
-//! | `renormalise` | L_i and the renormalised density gradients; with eq. 78 the velocity gradients' divergence-free part; with the CSF its normals, in the same gather (each liquid pair once without it) | eqs. 20-21, 25, 78 |
-//! | `surface_tension_pass` | the CSF normals (where `renormalise` does not run), their smoothing near the surface, the CSF acceleration | eqs. 25-36, 40 |
+//! | `renormalise` | L_i and the renormalised density gradients; with eq. 78 the velocity gradients' divergence-free part | eqs. 20-21, 78 |
+//! | `surface_tension_pass` | the CSF normals, their smoothing near the surface, the CSF acceleration | eqs. 25-36, 40 |
 //! | `fluid_pair_rates` | pressure, artificial and laminar viscosity, pairwise force and density diffusion of each liquid pair, once for both | eqs. 16-17, 19, 39, 50, 78-79 |
 //! | `fluid_rates` | the same terms from the wall neighbours, body force, surface tension, the 2D side walls' friction and the wall model, the loads on the tank | eqs. 16-17, 39, 44, 50, 66, 76-79 |
 //! | `correct` | velocities (and positions for beta > 0) | eqs. 37-38, 61 |
@@ -32,7 +31,7 @@ use crate::sph::mirror::Mirrors;
 use crate::sph::momentum;
 use crate::sph::neighbours::CellGrid;
 use crate::sph::pairwise_force::Pairwise;
-use crate::sph::renormalisation::{self, Renormalised};
+use crate::sph::renormalisation;
 use crate::sph::stokes_layer::StokesLayer;
 use crate::sph::surface_tension::{self, Csf, Neighbourhood};
 use crate::sph::timestep::Limits;
@@ -167,9 +166,7 @@ pub(super) struct Scratch<const D: usize> {
     /// m dE_internal over the drift, [by continuity, by diffusion], of each run of
     /// `TOTALS_CHUNK` liquid particles.
     pub(super) drift_energy: Vec<[f64; 2]>,
-    /// What the renormalisation gives each liquid particle, with the CSF; empty otherwise.
-    pub(super) renormalised: Vec<Renormalised<D>>,
-    /// The renormalisation's sums in the grid's slot order, without the CSF; empty otherwise.
+    /// The renormalisation's sums in the grid's slot order; empty when no pass renormalises.
     renormalisation_sums: Vec<renormalisation::Sums<D>>,
     /// Eq. 78's divergence-free velocity gradient of each liquid particle and the wall
     /// particles' normals out of the tank; empty when it is off.
@@ -198,12 +195,7 @@ impl<const D: usize> Scratch<D> {
             continuity_rate: vec![0.0; nf],
             continuity_by_slot: vec![0.0; nf],
             drift_energy: Vec::with_capacity(nf.div_ceil(TOTALS_CHUNK)),
-            renormalised: if config.renormalises() && config.csf.is_some() {
-                vec![Renormalised::default(); nf]
-            } else {
-                Vec::new()
-            },
-            renormalisation_sums: if config.renormalises() && config.csf.is_none() {
+            renormalisation_sums: if config.renormalises() {
                 vec![renormalisation::Sums::default(); nf]
             } else {
                 Vec::new()
@@ -238,7 +230,6 @@ impl<const D: usize> Scratch<D> {
             + bytes(&self.continuity_rate)
             + bytes(&self.continuity_by_slot)
             + bytes(&self.drift_energy)
-            + bytes(&self.renormalised)
             + bytes(&self.renormalisation_sums)
             + bytes(&self.divergence_free_gradients)
             + bytes(&self.wall_normals)
@@ -414,7 +405,7 @@ pub(super) fn evaluate<const D: usize>(
     let neighbours = scratch.neighbours.par_iter_mut().enumerate();
     neighbours.for_each(|(j, n)| *n = Neighbour::of(p, velocities, &eos, hydrostatic.as_ref(), j));
     if config.renormalises() {
-        renormalise(config, p, scratch);
+        renormalise(config, scratch);
     }
     if let Some(csf) = &config.csf {
         surface_tension_pass(config, csf, p, scratch);
@@ -496,20 +487,12 @@ fn extrapolate_walls<const D: usize>(
 }
 
 /// L_i and the renormalised density gradient of each liquid particle, over liquid neighbours,
-/// and with eq. 78 the divergence-free part of its velocity gradient; with the CSF also its
-/// normals (eq. 25, over liquid and wall neighbours) into `scratch.csf.normals`. The CSF's
-/// normals need every neighbour of each particle, and the renormalisation rides along their
-/// gather; without them it visits each liquid pair once.
-fn renormalise<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &mut Scratch<D>) {
-    if config.csf.is_some() { renormalise_with_normals(config, p, scratch) } else { renormalise_pairs(config, scratch) }
-}
-
-/// `renormalise` without the CSF: each liquid pair once (`CellGrid::for_each_fluid_pair`). B's
-/// term x_ij x_ij^T F is the same from both sides, and the density and velocity differences
-/// change sign with x_ij, so each side takes `Sums::add` with the other's volume: the terms of
-/// its own gather, summed in the walk's order. The sums, kept in slot order, are finished in
-/// place and handed to the particles.
-fn renormalise_pairs<const D: usize>(config: &Config<D>, scratch: &mut Scratch<D>) {
+/// and with eq. 78 the divergence-free part of its velocity gradient, each liquid pair once
+/// (`CellGrid::for_each_fluid_pair`). B's term x_ij x_ij^T F is the same from both sides, and the
+/// density and velocity differences change sign with x_ij, so each side takes `Sums::add` with
+/// the other's volume: the terms of its own gather, summed in the walk's order. The sums, kept
+/// in slot order, are finished in place and handed to the particles.
+fn renormalise<const D: usize>(config: &Config<D>, scratch: &mut Scratch<D>) {
     let (kernel, velocity, neighbours) = (config.kernel, config.reconstructed_viscosity, scratch.neighbours.as_slice());
     let by_slot = &mut scratch.renormalisation_sums;
     by_slot.fill(renormalisation::Sums::default());
@@ -548,97 +531,17 @@ fn renormalise_pairs<const D: usize>(config: &Config<D>, scratch: &mut Scratch<D
     });
 }
 
-/// `renormalise` with the CSF's normals, in one gather per particle.
-fn renormalise_with_normals<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &mut Scratch<D>) {
-    let (kernel, grid, neighbours) = (config.kernel, &scratch.grid, scratch.neighbours.as_slice());
-    let (velocity, csf, nf) = (config.reconstructed_viscosity, config.csf.as_ref(), p.n_fluid);
-    let (csf_nb, instructions) = (csf_neighbourhood(config, p, grid), config.instructions);
-    let gather = |i: usize| {
-        instructions.run(
-            #[inline(always)]
-            || {
-                let (rho_i, u_i) = (neighbours[i].density, neighbours[i].velocity);
-                let mut sums = renormalisation::Sums::default();
-                let mut normal_sums = surface_tension::NormalSums::default();
-                let (sums_ref, normal_sums_ref) = (&mut sums, &mut normal_sums);
-                // The CSF's first gather reads the walls too: one scan serves both.
-                let with_walls = csf.is_some();
-                grid.for_each_neighbour_among(
-                    &p.position,
-                    &p.position[i],
-                    with_walls,
-                    // move: the closure holds copies of what it reads (see fluid_rates).
-                    #[inline(always)]
-                    move |j: usize, x_ij: SVector<f64, D>, r: f64| {
-                        if j == i {
-                            return;
-                        }
-                        let (n, f) = (&neighbours[j], kernel.gradient_factor(r));
-                        if j < nf {
-                            sums_ref.add(&x_ij, f, n.volume(), rho_i, n.density);
-                            if velocity {
-                                sums_ref.add_velocity(&x_ij, f, n.volume(), &(n.velocity - u_i));
-                            }
-                        }
-                        if let Some(csf) = csf {
-                            normal_sums_ref.add(csf, &x_ij, r, f, n.volume(), j >= nf);
-                        }
-                    },
-                );
-                if with_walls {
-                    normal_sums.add_images(&csf_nb, i);
-                }
-                (sums, normal_sums)
-            },
-        )
-    };
-    let finish = |i: usize,
-                  out: &mut Renormalised<D>,
-                  gradient: Option<&mut SMatrix<f64, D, D>>,
-                  normals: Option<&mut surface_tension::Normals<D>>| {
-        let (sums, normal_sums) = gather(i);
-        *out = renormalisation::finish(&sums);
-        if let Some(gradient) = gradient {
-            *gradient = viscosity::divergence_free_part(&renormalisation::velocity_gradient(&sums, &out.l));
-        }
-        if let Some(normals) = normals {
-            *normals = normal_sums.finish();
-        }
-    };
-    let renormalised = scratch.renormalised.par_iter_mut().enumerate();
-    let (gradients, normals) = (&mut scratch.divergence_free_gradients, &mut scratch.csf.normals);
-    match (velocity, csf.is_some()) {
-        (false, false) => renormalised.for_each(|(i, out)| finish(i, out, None, None)),
-        (true, false) => {
-            renormalised.zip(gradients.par_iter_mut()).for_each(|((i, out), g)| finish(i, out, Some(g), None))
-        }
-        (false, true) => {
-            renormalised.zip(normals.par_iter_mut()).for_each(|((i, out), n)| finish(i, out, None, Some(n)))
-        }
-        (true, true) => renormalised
-            .zip(gradients.par_iter_mut())
-            .zip(normals.par_iter_mut())
-            .for_each(|(((i, out), g), n)| finish(i, out, Some(g), Some(n))),
-    }
-    if config.density_diffusion == DensityDiffusion::Renormalised {
-        let gradients = scratch.neighbours.par_iter_mut().zip(scratch.renormalised.par_iter());
-        gradients.for_each(|(n, r)| n.density_gradient = r.density_gradient);
-    }
-}
-
 /// The three CSF gathers into `scratch.csf.acceleration`; the first is the renormalisation's
 /// when that runs.
 fn surface_tension_pass<const D: usize>(config: &Config<D>, csf: &Csf, p: &Particles<D>, scratch: &mut Scratch<D>) {
     let buffers = &mut scratch.csf;
     let (nb, instructions) = (csf_neighbourhood(config, p, &scratch.grid), config.instructions);
-    if !config.renormalises() {
-        buffers.normals.par_iter_mut().enumerate().for_each(|(i, out)| {
-            *out = instructions.run(
-                #[inline(always)]
-                || surface_tension::normals(csf, &nb, i),
-            )
-        });
-    }
+    buffers.normals.par_iter_mut().enumerate().for_each(|(i, out)| {
+        *out = instructions.run(
+            #[inline(always)]
+            || surface_tension::normals(csf, &nb, i),
+        )
+    });
     let normals = &buffers.normals;
     surface_tension::mark_surface_cells(csf, &scratch.grid, normals, &mut buffers.surface_cells);
     let surface_cells = &buffers.surface_cells;
@@ -1022,21 +925,6 @@ mod tests {
 
     fn neighbourhood(solver: &Solver<2>) -> Neighbourhood<'_, 2> {
         csf_neighbourhood(&solver.config, &solver.state.particles, &solver.scratch.grid)
-    }
-
-    /// The CSF's first gather (eq. 25) runs inside the renormalisation's when that runs: it
-    /// must give, bit for bit, the normals of the gather on its own.
-    #[test]
-    fn the_csf_normals_of_the_shared_gather_are_those_of_their_own() {
-        let solver = default_tank();
-        assert!(solver.config.renormalises());
-        let csf = solver.config.csf.as_ref().expect("the default tank runs the CSF");
-        let nb = neighbourhood(&solver);
-        for (i, shared) in solver.scratch.csf.normals.iter().enumerate() {
-            let own = surface_tension::normals(csf, &nb, i);
-            assert_eq!((shared.normal, shared.colour_gradient), (own.normal, own.colour_gradient), "particle {i}");
-            assert_eq!(shared.min_eigenvalue.to_bits(), own.min_eigenvalue.to_bits(), "particle {i}");
-        }
     }
 
     /// The second gather skips the particles with no cell in reach that holds a surface

@@ -1,9 +1,8 @@
 //! Continuum surface force (Brackbill et al. 1992), docs/formulation.md eqs. 25-36, and its
 //! divergence form, eq. 40. Three gathers per liquid particle, run only when a CSF model is on:
 //! normals and the surface flag, then the smoothed normal with the contact angle, then the
-//! curvature and the acceleration. The solver takes the first gather's sums in its
-//! renormalisation's gather when that runs (`NormalSums`), and the second gather skips the
-//! particles with no surface particle in reach (`mark_surface_cells`).
+//! curvature and the acceleration. The second gather skips the particles with no surface particle
+//! in reach (`mark_surface_cells`).
 //!
 //! Signs: with grad_i W_ij = F x_ij (F < 0), -sum_j grad_i W_ij V_j points out of the liquid, so
 //! n_i (eq. 25) is the outward normal; eq. 33 is then +div n, which is +1/R on a convex 2D
@@ -176,7 +175,7 @@ impl<const D: usize> Neighbourhood<'_, D> {
 
 /// The first gather's sums around liquid particle i over its liquid and wall neighbours j != i.
 #[derive(Clone, Copy, Debug)]
-pub struct NormalSums<const D: usize> {
+struct NormalSums<const D: usize> {
     b: SMatrix<f64, D, D>,
     colour_gradient: SVector<f64, D>,
     wall: contact_angle::WallNormalSums<D>,
@@ -230,8 +229,7 @@ impl<const D: usize> NormalSums<D> {
 }
 
 /// First gather: the colour gradient and B_i over liquid and wall neighbours, eq. 25 from
-/// them, the surface test on B_i, and the wall sums of eq. 27. (The solver folds it into the
-/// renormalisation's gather when that runs: `NormalSums`.)
+/// them, the surface test on B_i, and the wall sums of eq. 27.
 #[inline(always)] // into the caller's instruction set (solver/instructions.rs)
 pub fn normals<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, i: usize) -> Normals<D> {
     let mut sums = NormalSums::default();
