@@ -155,8 +155,7 @@ pub struct Neighbourhood<'a, const D: usize> {
 }
 
 impl<const D: usize> Neighbourhood<'_, D> {
-    /// V_j = m_j (1 / rho_j), as the solver's neighbour record holds it (the same bits when the
-    /// first gather runs inside the renormalisation's).
+    /// V_j = m_j (1 / rho_j), as the solver's neighbour record holds it.
     fn volume(&self, j: usize) -> f64 {
         self.mass[j] * (1.0 / self.density[j])
     }
