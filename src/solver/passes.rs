@@ -166,8 +166,11 @@ pub(super) struct Scratch<const D: usize> {
     /// m dE_internal over the drift, [by continuity, by diffusion], of each run of
     /// `TOTALS_CHUNK` liquid particles.
     pub(super) drift_energy: Vec<[f64; 2]>,
-    /// The renormalisation's sums in the grid's slot order; empty when no pass renormalises.
+    /// The renormalisation's sums in the grid's slot order, without the CSF; empty otherwise.
     renormalisation_sums: Vec<renormalisation::Sums<D>>,
+    /// The same with the liquid part of the CSF's colour gradient, with the CSF; empty
+    /// otherwise.
+    renormalisation_csf_sums: Vec<WithColour<D>>,
     /// Eq. 78's divergence-free velocity gradient of each liquid particle and the wall
     /// particles' normals out of the tank; empty when it is off.
     divergence_free_gradients: Vec<SMatrix<f64, D, D>>,
@@ -195,8 +198,13 @@ impl<const D: usize> Scratch<D> {
             continuity_rate: vec![0.0; nf],
             continuity_by_slot: vec![0.0; nf],
             drift_energy: Vec::with_capacity(nf.div_ceil(TOTALS_CHUNK)),
-            renormalisation_sums: if config.renormalises() {
+            renormalisation_sums: if config.renormalises() && config.csf.is_none() {
                 vec![renormalisation::Sums::default(); nf]
+            } else {
+                Vec::new()
+            },
+            renormalisation_csf_sums: if config.renormalises() && config.csf.is_some() {
+                vec![WithColour::default(); nf]
             } else {
                 Vec::new()
             },
@@ -231,6 +239,7 @@ impl<const D: usize> Scratch<D> {
             + bytes(&self.continuity_by_slot)
             + bytes(&self.drift_energy)
             + bytes(&self.renormalisation_sums)
+            + bytes(&self.renormalisation_csf_sums)
             + bytes(&self.divergence_free_gradients)
             + bytes(&self.wall_normals)
             + bytes(&self.neighbours)
@@ -488,31 +497,50 @@ fn extrapolate_walls<const D: usize>(
 
 /// L_i and the renormalised density gradient of each liquid particle, over liquid neighbours,
 /// and with eq. 78 the divergence-free part of its velocity gradient, each liquid pair once
-/// (`CellGrid::for_each_fluid_pair`). B's term x_ij x_ij^T F is the same from both sides, and the
-/// density and velocity differences change sign with x_ij, so each side takes `Sums::add` with
-/// the other's volume: the terms of its own gather, summed in the walk's order. The sums, kept
-/// in slot order, are finished in place and handed to the particles.
+/// (`CellGrid::for_each_fluid_pair`); with the CSF also the liquid part of its first gather
+/// (eq. 25), which `surface_tension_pass` completes. B's term x_ij x_ij^T F is the same from
+/// both sides, and the density and velocity differences and the colour gradient's term change
+/// sign with x_ij, so each side takes them with the other's volume: the terms of its own gather,
+/// summed in the walk's order. The sums, kept in slot order, are finished in place and handed
+/// to the particles.
 fn renormalise<const D: usize>(config: &Config<D>, scratch: &mut Scratch<D>) {
+    if config.csf.is_some() {
+        let mut by_slot = std::mem::take(&mut scratch.renormalisation_csf_sums);
+        renormalise_into(config, scratch, &mut by_slot);
+        scratch.renormalisation_csf_sums = by_slot;
+    } else {
+        let mut by_slot = std::mem::take(&mut scratch.renormalisation_sums);
+        renormalise_into(config, scratch, &mut by_slot);
+        scratch.renormalisation_sums = by_slot;
+    }
+}
+
+/// `renormalise` into `by_slot`, one accumulator per liquid slot.
+fn renormalise_into<const D: usize, T: LiquidSums<D>>(config: &Config<D>, scratch: &mut Scratch<D>, by_slot: &mut [T]) {
     let (kernel, velocity, neighbours) = (config.kernel, config.reconstructed_viscosity, scratch.neighbours.as_slice());
-    let by_slot = &mut scratch.renormalisation_sums;
-    by_slot.fill(renormalisation::Sums::default());
+    by_slot.fill(T::default());
     scratch.grid.for_each_fluid_pair(
         &config.instructions,
         by_slot,
         #[inline(always)]
-        |i, j, x_ij, r, sums_i, sums_j, _: &mut ()| {
+        |i, j, x_ij, r, a_i: &mut T, a_j: &mut T, _: &mut ()| {
             let (me, n, f) = (&neighbours[i], &neighbours[j], kernel.gradient_factor(r));
-            sums_i.add(x_ij, f, n.volume(), me.density, n.density);
-            sums_j.add(&-x_ij, f, me.volume(), n.density, me.density);
+            let (v_i, v_j) = (me.volume(), n.volume());
+            let (sums_i, sums_j) = (a_i.renormalisation_mut(), a_j.renormalisation_mut());
+            sums_i.add(x_ij, f, v_j, me.density, n.density);
+            sums_j.add(&-x_ij, f, v_i, n.density, me.density);
             if velocity {
-                sums_i.add_velocity(x_ij, f, n.volume(), &(n.velocity - me.velocity));
-                sums_j.add_velocity(&-x_ij, f, me.volume(), &(me.velocity - n.velocity));
+                sums_i.add_velocity(x_ij, f, v_j, &(n.velocity - me.velocity));
+                sums_j.add_velocity(&-x_ij, f, v_i, &(me.velocity - n.velocity));
             }
+            a_i.add_colour(x_ij, f, v_j);
+            a_j.add_colour(&-x_ij, f, v_i);
         },
         |_, _| (),
     );
     // in place: the density gradient renormalised, the velocity gradient's divergence-free part
-    by_slot.par_iter_mut().for_each(|sums| {
+    by_slot.par_iter_mut().for_each(|a| {
+        let sums = a.renormalisation_mut();
         let l = renormalisation::matrix(sums);
         sums.density_gradient = l * sums.density_gradient;
         if velocity {
@@ -521,7 +549,8 @@ fn renormalise<const D: usize>(config: &Config<D>, scratch: &mut Scratch<D>) {
     });
     let diffusion = config.density_diffusion == DensityDiffusion::Renormalised;
     let (neighbours, gradients) = (&mut scratch.neighbours, &mut scratch.divergence_free_gradients);
-    scratch.grid.fluid_slots_to_particles(by_slot, |i, sums| {
+    scratch.grid.fluid_slots_to_particles(by_slot, |i, a| {
+        let sums = a.renormalisation();
         if diffusion {
             neighbours[i].density_gradient = sums.density_gradient;
         }
@@ -531,15 +560,69 @@ fn renormalise<const D: usize>(config: &Config<D>, scratch: &mut Scratch<D>) {
     });
 }
 
+/// What the renormalisation's pair walk sums for each liquid particle: the renormalisation's
+/// sums and, with the CSF, the liquid part of eq. 25's colour gradient.
+trait LiquidSums<const D: usize>: Clone + Default + Send {
+    fn renormalisation(&self) -> &renormalisation::Sums<D>;
+    fn renormalisation_mut(&mut self) -> &mut renormalisation::Sums<D>;
+    /// Adds a liquid neighbour's term of the colour gradient, where it is summed.
+    #[inline(always)]
+    fn add_colour(&mut self, _x_ij: &SVector<f64, D>, _gradient_factor: f64, _v_j: f64) {}
+}
+
+impl<const D: usize> LiquidSums<D> for renormalisation::Sums<D> {
+    #[inline(always)]
+    fn renormalisation(&self) -> &renormalisation::Sums<D> {
+        self
+    }
+    #[inline(always)]
+    fn renormalisation_mut(&mut self) -> &mut renormalisation::Sums<D> {
+        self
+    }
+}
+
+/// The renormalisation's sums with the liquid part of the CSF's colour gradient.
+#[derive(Clone, Copy, Debug)]
+struct WithColour<const D: usize> {
+    sums: renormalisation::Sums<D>,
+    colour: SVector<f64, D>,
+}
+
+impl<const D: usize> Default for WithColour<D> {
+    fn default() -> Self {
+        Self { sums: renormalisation::Sums::default(), colour: SVector::zeros() }
+    }
+}
+
+impl<const D: usize> LiquidSums<D> for WithColour<D> {
+    #[inline(always)]
+    fn renormalisation(&self) -> &renormalisation::Sums<D> {
+        &self.sums
+    }
+    #[inline(always)]
+    fn renormalisation_mut(&mut self) -> &mut renormalisation::Sums<D> {
+        &mut self.sums
+    }
+    #[inline(always)]
+    fn add_colour(&mut self, x_ij: &SVector<f64, D>, gradient_factor: f64, v_j: f64) {
+        self.colour += surface_tension::liquid_colour(x_ij, gradient_factor, v_j);
+    }
+}
+
 /// The three CSF gathers into `scratch.csf.acceleration`; the first is the renormalisation's
 /// when that runs.
 fn surface_tension_pass<const D: usize>(config: &Config<D>, csf: &Csf, p: &Particles<D>, scratch: &mut Scratch<D>) {
     let buffers = &mut scratch.csf;
     let (nb, instructions) = (csf_neighbourhood(config, p, &scratch.grid), config.instructions);
+    // the liquid part from the renormalisation's pair walk when that runs
+    let (grid, liquid) = (&scratch.grid, &scratch.renormalisation_csf_sums);
     buffers.normals.par_iter_mut().enumerate().for_each(|(i, out)| {
         *out = instructions.run(
             #[inline(always)]
-            || surface_tension::normals(csf, &nb, i),
+            || match liquid.get(grid.fluid_slot(i)) {
+                Some(a) => surface_tension::normals_from_liquid(csf, &nb, i, &a.sums.b, &a.colour),
+                None => surface_tension::normals(csf, &nb, i),
+            },
         )
     });
     let normals = &buffers.normals;

@@ -44,6 +44,8 @@ pub struct CellGrid<const D: usize> {
     key_start: Vec<u32>,
     /// Particle index of each slot.
     sorted: Vec<u32>,
+    /// Slot of each fluid particle: `sorted`'s inverse over the fluid block.
+    fluid_slot: Vec<u32>,
     /// Position of each slot.
     sorted_position: Vec<SVector<f64, D>>,
     key_of: Vec<u32>,
@@ -93,6 +95,7 @@ impl<const D: usize> CellGrid<D> {
             support2: support * support,
             key_start: Vec::new(),
             sorted: Vec::new(),
+            fluid_slot: Vec::new(),
             sorted_position: Vec::new(),
             key_of: Vec::new(),
             walls_in_reach: Vec::new(),
@@ -143,7 +146,7 @@ impl<const D: usize> CellGrid<D> {
 
     /// Heap held by the grid [bytes].
     pub fn memory_bytes(&self) -> usize {
-        4 * (self.key_start.capacity() + self.sorted.capacity() + self.key_of.capacity())
+        4 * (self.key_start.capacity() + self.sorted.capacity() + self.fluid_slot.capacity() + self.key_of.capacity())
             + self.sorted_position.capacity() * std::mem::size_of::<SVector<f64, D>>()
             + self.walls_in_reach.capacity()
             + self.widened.capacity()
@@ -165,12 +168,16 @@ impl<const D: usize> CellGrid<D> {
             self.key_start[k + 1] += self.key_start[k];
         }
         self.sorted.resize(positions.len(), 0);
+        self.fluid_slot.resize(first_wall, 0);
         self.sorted_position.resize(positions.len(), SVector::zeros());
         // Each key's start serves as its insertion cursor and ends at the next key's start;
         // shifting by one key restores the starts.
         for (i, (&key, x)) in self.key_of.iter().zip(positions).enumerate() {
             let slot = &mut self.key_start[key as usize];
             self.sorted[*slot as usize] = i as u32;
+            if i < first_wall {
+                self.fluid_slot[i] = *slot;
+            }
             self.sorted_position[*slot as usize] = *x;
             *slot += 1;
         }
@@ -407,6 +414,11 @@ impl<const D: usize> CellGrid<D> {
     /// The fluid particle in a slot of the fluid block.
     pub fn fluid_particle(&self, slot: usize) -> usize {
         self.sorted[slot] as usize
+    }
+
+    /// The slot of fluid particle i.
+    pub fn fluid_slot(&self, i: usize) -> usize {
+        self.fluid_slot[i] as usize
     }
 
     /// The position of a fluid slot's particle.

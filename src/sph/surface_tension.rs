@@ -246,6 +246,35 @@ pub fn normals<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, i: usize) -> No
     sums.finish()
 }
 
+/// The first gather with its liquid part given: B over the liquid neighbours (the
+/// renormalisation's, eq. 21) and the colour gradient's sum over them, which the solver takes
+/// from its pair walk (each liquid pair once, `liquid_colour`); the walls and the images added
+/// here, eq. 25 from them.
+#[inline(always)] // into the caller's instruction set (solver/instructions.rs)
+pub fn normals_from_liquid<const D: usize>(
+    csf: &Csf,
+    nb: &Neighbourhood<D>,
+    i: usize,
+    liquid_b: &SMatrix<f64, D, D>,
+    liquid_colour: &SVector<f64, D>,
+) -> Normals<D> {
+    let mut sums = NormalSums { b: *liquid_b, colour_gradient: *liquid_colour, wall: Default::default() };
+    nb.grid.for_each_wall_neighbour(
+        &nb.positions[i],
+        #[inline(always)]
+        |w, x_iw, r| sums.add(csf, &x_iw, r, nb.kernel.gradient_factor(r), nb.volume(w), true),
+    );
+    sums.add_images(nb, i);
+    sums.finish()
+}
+
+/// Liquid neighbour j's term of particle i's colour gradient sum (eq. 25's -grad W V_j), with
+/// x_ij and F of the pair: j's own is the same with -x_ij and V_i.
+#[inline(always)]
+pub fn liquid_colour<const D: usize>(x_ij: &SVector<f64, D>, gradient_factor: f64, v_j: f64) -> SVector<f64, D> {
+    -(x_ij * (gradient_factor * v_j))
+}
+
 /// Marks the cells that hold a surface particle (`surface_cells`, one flag per cell of the
 /// grid), so that the second gather skips the particles with none in reach.
 pub fn mark_surface_cells<const D: usize>(
