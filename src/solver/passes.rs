@@ -8,8 +8,8 @@
 //! | `drift` | predicted velocities u_p, the continuity rate at mid-step, densities and positions at the end of the step | eqs. 18, 61-62 |
 //! | `evaluate`: pressures | p of each liquid particle | eq. 15 |
 //! | `extrapolate_walls` | wall pressure, density and no-slip velocity | eqs. 48-49 (Adami et al. 2012) |
-//! | `renormalise` | L_i and the renormalised density gradients; with eq. 78 the velocity gradients' divergence-free part | eqs. 20-21, 78 |
-//! | `surface_tension_pass` | the CSF normals, their smoothing near the surface, the CSF acceleration | eqs. 25-36, 40 |
+//! | `renormalise` | L_i and the renormalised density gradients; with eq. 78 the velocity gradients' divergence-free part; with the CSF the liquid part of its normals' sums | eqs. 20-21, 25, 78 |
+//! | `surface_tension_pass` | the CSF normals (from the walls and images on top of that liquid part, or a whole gather where nothing renormalises), their smoothing near the surface, the CSF acceleration | eqs. 25-36, 40 |
 //! | `fluid_pair_rates` | pressure, artificial and laminar viscosity, pairwise force and density diffusion of each liquid pair, once for both | eqs. 16-17, 19, 39, 50, 78-79 |
 //! | `fluid_rates` | the same terms from the wall neighbours, body force, surface tension, the 2D side walls' friction and the wall model, the loads on the tank | eqs. 16-17, 39, 44, 50, 66, 76-79 |
 //! | `correct` | velocities (and positions for beta > 0) | eqs. 37-38, 61 |

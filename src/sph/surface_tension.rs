@@ -1,8 +1,10 @@
 //! Continuum surface force (Brackbill et al. 1992), docs/formulation.md eqs. 25-36, and its
 //! divergence form, eq. 40. Three gathers per liquid particle, run only when a CSF model is on:
 //! normals and the surface flag, then the smoothed normal with the contact angle, then the
-//! curvature and the acceleration. The second gather skips the particles with no surface particle
-//! in reach (`mark_surface_cells`).
+//! curvature and the acceleration. When the solver renormalises, it sums the first gather's
+//! liquid part in its pair walk, and the gather adds the walls and the images
+//! (`normals_from_liquid`). The second gather skips the particles with no surface particle in
+//! reach (`mark_surface_cells`).
 //!
 //! Signs: with grad_i W_ij = F x_ij (F < 0), -sum_j grad_i W_ij V_j points out of the liquid, so
 //! n_i (eq. 25) is the outward normal; eq. 33 is then +div n, which is +1/R on a convex 2D
