@@ -242,7 +242,7 @@ impl<const D: usize> CellGrid<D> {
 
     /// `for_each_neighbour` with `walls`, `for_each_fluid_neighbour` without.
     #[inline(always)]
-    pub fn for_each_neighbour_among(
+    fn for_each_neighbour_among(
         &self,
         positions: &[SVector<f64, D>],
         x: &SVector<f64, D>,
