@@ -120,9 +120,10 @@ impl<const D: usize> Config<D> {
         }
     }
 
-    /// Whether a pass needs the renormalised gradients (eqs. 20-21, 78).
+    /// Whether a pass needs the renormalisation's sums: the renormalised gradients (eqs. 20-21,
+    /// 78), or B_i over the liquid and the colour gradient of the CSF's normals (eq. 25).
     pub fn renormalises(&self) -> bool {
-        self.density_diffusion == DensityDiffusion::Renormalised || self.reconstructed_viscosity
+        self.density_diffusion == DensityDiffusion::Renormalised || self.reconstructed_viscosity || self.csf.is_some()
     }
 
     /// What the liquid `frozen` rigid would feel and give at time t (the rigid part of the

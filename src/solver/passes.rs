@@ -9,7 +9,7 @@
 //! | `evaluate`: pressures | p of each liquid particle | eq. 15 |
 //! | `extrapolate_walls` | wall pressure, density and no-slip velocity | eqs. 48-49 (Adami et al. 2012) |
 //! | `renormalise` | L_i and the renormalised density gradients; with eq. 78 the velocity gradients' divergence-free part; with the CSF the liquid part of its normals' sums | eqs. 20-21, 25, 78 |
-//! | `surface_tension_pass` | the CSF normals (from the walls and images on top of that liquid part, or a whole gather where nothing renormalises), their smoothing near the surface, the CSF acceleration | eqs. 25-36, 40 |
+//! | `surface_tension_pass` | the CSF normals (the walls and images on top of that liquid part), their smoothing near the surface, the CSF acceleration | eqs. 25-36, 40 |
 //! | `fluid_pair_rates` | pressure, artificial and laminar viscosity, pairwise force and density diffusion of each liquid pair, once for both | eqs. 16-17, 19, 39, 50, 78-79 |
 //! | `fluid_rates` | the same terms from the wall neighbours, body force, surface tension, the 2D side walls' friction and the wall model, the loads on the tank | eqs. 16-17, 39, 44, 50, 66, 76-79 |
 //! | `correct` | velocities (and positions for beta > 0) | eqs. 37-38, 61 |
@@ -203,11 +203,7 @@ impl<const D: usize> Scratch<D> {
             } else {
                 Vec::new()
             },
-            renormalisation_csf_sums: if config.renormalises() && config.csf.is_some() {
-                vec![WithColour::default(); nf]
-            } else {
-                Vec::new()
-            },
+            renormalisation_csf_sums: if config.csf.is_some() { vec![WithColour::default(); nf] } else { Vec::new() },
             divergence_free_gradients: if config.reconstructed_viscosity {
                 vec![SMatrix::zeros(); nf]
             } else {
@@ -538,6 +534,11 @@ fn renormalise_into<const D: usize, T: LiquidSums<D>>(config: &Config<D>, scratc
         },
         |_, _| (),
     );
+    let diffusion = config.density_diffusion == DensityDiffusion::Renormalised;
+    if !(diffusion || velocity) {
+        // the CSF's sums alone: its normals finish them
+        return;
+    }
     // in place: the density gradient renormalised, the velocity gradient's divergence-free part
     by_slot.par_iter_mut().for_each(|a| {
         let sums = a.renormalisation_mut();
@@ -547,22 +548,22 @@ fn renormalise_into<const D: usize, T: LiquidSums<D>>(config: &Config<D>, scratc
             sums.velocity_gradient = viscosity::divergence_free_part(&renormalisation::velocity_gradient(sums, &l));
         }
     });
-    let diffusion = config.density_diffusion == DensityDiffusion::Renormalised;
-    let (neighbours, gradients) = (&mut scratch.neighbours, &mut scratch.divergence_free_gradients);
-    scratch.grid.fluid_slots_to_particles(by_slot, |i, a| {
-        let sums = a.renormalisation();
-        if diffusion {
-            neighbours[i].density_gradient = sums.density_gradient;
-        }
-        if velocity {
-            gradients[i] = sums.velocity_gradient;
-        }
-    });
+    // to the particles, each reading its own slot
+    let (grid, by_slot) = (&scratch.grid, &*by_slot);
+    let sums_of = |i: usize| by_slot[grid.fluid_slot(i)].renormalisation();
+    if diffusion {
+        let records = scratch.neighbours[..by_slot.len()].par_iter_mut().enumerate();
+        records.for_each(|(i, n)| n.density_gradient = sums_of(i).density_gradient);
+    }
+    if velocity {
+        let gradients = scratch.divergence_free_gradients.par_iter_mut().enumerate();
+        gradients.for_each(|(i, g)| *g = sums_of(i).velocity_gradient);
+    }
 }
 
 /// What the renormalisation's pair walk sums for each liquid particle: the renormalisation's
 /// sums and, with the CSF, the liquid part of eq. 25's colour gradient.
-trait LiquidSums<const D: usize>: Clone + Default + Send {
+trait LiquidSums<const D: usize>: Clone + Default + Send + Sync {
     fn renormalisation(&self) -> &renormalisation::Sums<D>;
     fn renormalisation_mut(&mut self) -> &mut renormalisation::Sums<D>;
     /// Adds a liquid neighbour's term of the colour gradient, where it is summed.
@@ -614,15 +615,13 @@ impl<const D: usize> LiquidSums<D> for WithColour<D> {
 fn surface_tension_pass<const D: usize>(config: &Config<D>, csf: &Csf, p: &Particles<D>, scratch: &mut Scratch<D>) {
     let buffers = &mut scratch.csf;
     let (nb, instructions) = (csf_neighbourhood(config, p, &scratch.grid), config.instructions);
-    // the liquid part from the renormalisation's pair walk when that runs
+    // the liquid part from the renormalisation's pair walk
     let (grid, liquid) = (&scratch.grid, &scratch.renormalisation_csf_sums);
     buffers.normals.par_iter_mut().enumerate().for_each(|(i, out)| {
+        let a = &liquid[grid.fluid_slot(i)];
         *out = instructions.run(
             #[inline(always)]
-            || match liquid.get(grid.fluid_slot(i)) {
-                Some(a) => surface_tension::normals_from_liquid(csf, &nb, i, &a.sums.b, &a.colour),
-                None => surface_tension::normals(csf, &nb, i),
-            },
+            || surface_tension::normals_from_liquid(csf, &nb, i, &a.sums.b, &a.colour),
         )
     });
     let normals = &buffers.normals;

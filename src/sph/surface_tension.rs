@@ -1,9 +1,8 @@
 //! Continuum surface force (Brackbill et al. 1992), docs/formulation.md eqs. 25-36, and its
 //! divergence form, eq. 40. Three gathers per liquid particle, run only when a CSF model is on:
 //! normals and the surface flag, then the smoothed normal with the contact angle, then the
-//! curvature and the acceleration. When the solver renormalises, it sums the first gather's
-//! liquid part in its pair walk, and the gather adds the walls and the images
-//! (`normals_from_liquid`). The second gather skips the particles with no surface particle in
+//! curvature and the acceleration. The solver sums the first gather's liquid part in its pair
+//! walk, and the gather adds the walls and the images (`normals_from_liquid`). The second gather skips the particles with no surface particle in
 //! reach (`mark_surface_cells`).
 //!
 //! Signs: with grad_i W_ij = F x_ij (F < 0), -sum_j grad_i W_ij V_j points out of the liquid, so
@@ -174,7 +173,8 @@ impl<const D: usize> Neighbourhood<'_, D> {
     }
 }
 
-/// The first gather's sums around liquid particle i over its liquid and wall neighbours j != i.
+/// The first gather's sums around liquid particle i over its liquid and wall neighbours j != i
+/// (the liquid's from the solver's pair walk, `normals_from_liquid`).
 #[derive(Clone, Copy, Debug)]
 struct NormalSums<const D: usize> {
     b: SMatrix<f64, D, D>,
@@ -189,16 +189,15 @@ impl<const D: usize> Default for NormalSums<D> {
 }
 
 impl<const D: usize> NormalSums<D> {
-    /// Adds neighbour j at x_ij = x_i - x_j, |x_ij| = r, with grad W = F x_ij and V_j; `wall`
-    /// says j is a wall particle.
+    /// Adds wall neighbour w at x_iw = x_i - x_w, |x_iw| = r, with grad W = F x_iw and V_w.
     #[inline]
-    pub fn add(&mut self, csf: &Csf, x_ij: &SVector<f64, D>, r: f64, gradient_factor: f64, v_j: f64, wall: bool) {
-        let grad_v = x_ij * (gradient_factor * v_j);
-        if wall && csf.form == Form::ContactAngle {
+    fn add_wall(&mut self, csf: &Csf, x_iw: &SVector<f64, D>, r: f64, gradient_factor: f64, v_w: f64) {
+        let grad_v = x_iw * (gradient_factor * v_w);
+        if csf.form == Form::ContactAngle {
             self.wall.add(&grad_v, r);
         }
-        if !(wall && csf.mirror_walls) {
-            self.add_gradient(x_ij, &grad_v);
+        if !csf.mirror_walls {
+            self.add_gradient(x_iw, &grad_v);
         }
     }
 
@@ -210,14 +209,14 @@ impl<const D: usize> NormalSums<D> {
 
     /// Adds particle i's liquid images across the walls in their place (eq. 88), when the
     /// walls are mirrors.
-    pub fn add_images(&mut self, nb: &Neighbourhood<D>, i: usize) {
+    fn add_images(&mut self, nb: &Neighbourhood<D>, i: usize) {
         nb.for_each_image_neighbour(i, |j, x_ij, r, _| {
             self.add_gradient(&x_ij, &(x_ij * (nb.kernel.gradient_factor(r) * nb.volume(j))))
         });
     }
 
     /// Eq. 25 and the surface test from the sums.
-    pub fn finish(&self) -> Normals<D> {
+    fn finish(&self) -> Normals<D> {
         let l = linalg::inverse(&self.b, SINGULAR_DETERMINANT).unwrap_or_else(SMatrix::identity);
         // eq. 25: n_i = -L_i sum_j grad W_ij V_j
         Normals {
@@ -227,25 +226,6 @@ impl<const D: usize> NormalSums<D> {
             wall: self.wall,
         }
     }
-}
-
-/// First gather: the colour gradient and B_i over liquid and wall neighbours, eq. 25 from
-/// them, the surface test on B_i, and the wall sums of eq. 27.
-#[inline(always)] // into the caller's instruction set (solver/instructions.rs)
-pub fn normals<const D: usize>(csf: &Csf, nb: &Neighbourhood<D>, i: usize) -> Normals<D> {
-    let mut sums = NormalSums::default();
-    nb.grid.for_each_neighbour(
-        nb.positions,
-        &nb.positions[i],
-        #[inline(always)]
-        |j, x_ij, r| {
-            if j != i {
-                sums.add(csf, &x_ij, r, nb.kernel.gradient_factor(r), nb.volume(j), j >= nb.n_fluid);
-            }
-        },
-    );
-    sums.add_images(nb, i);
-    sums.finish()
 }
 
 /// The first gather with its liquid part given: B over the liquid neighbours (the
@@ -264,7 +244,7 @@ pub fn normals_from_liquid<const D: usize>(
     nb.grid.for_each_wall_neighbour(
         &nb.positions[i],
         #[inline(always)]
-        |w, x_iw, r| sums.add(csf, &x_iw, r, nb.kernel.gradient_factor(r), nb.volume(w), true),
+        |w, x_iw, r| sums.add_wall(csf, &x_iw, r, nb.kernel.gradient_factor(r), nb.volume(w)),
     );
     sums.add_images(nb, i);
     sums.finish()
