@@ -8,6 +8,7 @@
 //!     cargo run --release --example energy_budget -- --along 25 --artificial-viscosity reconstructed --laminar-operator monaghan-cleary
 //!     cargo run --release --example energy_budget -- --along 25 --artificial-viscosity reconstructed --laminar-operator monaghan-cleary --surface-tension none [--delta 0.03]
 //!     cargo run --release --example energy_budget -- --along 40 --only 1,3 --density-diffusion hydrostatic
+//!     cargo run --release --example energy_budget -- --along 40 --wall-images
 //!
 //! The damping ratio of a term is zeta = -W / (2 omega_1 int E_s dt), since a mode that decays as
 //! exp(-zeta omega t) loses 2 zeta omega E_s per unit time, with the mode's energy
@@ -62,6 +63,9 @@ struct Options {
     /// The initial tilt's amplitude, a fraction of the tank length.
     #[arg(long, default_value_t = 0.02)]
     amplitude: f64,
+    /// The liquid's images stand for the walls in continuity and momentum (eq. 90) in every case.
+    #[arg(long)]
+    wall_images: bool,
     /// Run only the cases numbered so, counted from 1 in the table's order (every case when absent).
     #[arg(long, value_delimiter = ',')]
     only: Vec<usize>,
@@ -110,6 +114,7 @@ fn with_numerics(s: &mut Scene, options: &Options) {
     if let Some(h_over_dx) = options.h_over_dx {
         s.numerics.h_over_dx = h_over_dx;
     }
+    s.physics.wall_images = options.wall_images;
     s.numerics.artificial_viscosity = match options.artificial_viscosity {
         Form::Monaghan => ArtificialViscosity::Monaghan,
         Form::Reconstructed => ArtificialViscosity::Reconstructed,

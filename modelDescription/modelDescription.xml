@@ -137,169 +137,171 @@
     <!-- 38 --><ScalarVariable name="physics.wall_model" valueReference="29" description="the no-slip walls' Stokes layers as a wall shear on the liquid beside them (formulation eq. 77) instead of resolved by the laminar term: 0 off, 1 on, 2 auto (on where the layer is thinner than one particle spacing)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
-    <!-- 39 --><ScalarVariable name="numerics.settle" valueReference="32" description="settle the liquid at initialisation so that it starts at rest in hydrostatic equilibrium (formulation eq. 80; one first-mode period under a drag, let go over half a period more, then the clock starts at 0): 0 off, 1 on, 2 auto (on for a layer in a walled tank under gravity on from the start)" causality="parameter" variability="fixed" initial="exact">
+    <!-- 39 --><ScalarVariable name="physics.wall_images" valueReference="40" description="the liquid's images across the tank's walls stand for the wall particles in continuity and momentum (formulation eq. 90), so that the walls' pressure does work only through the liquid's compression; false: the wall particles' extrapolated state (eqs. 48-49). For smooth flows, not impacts" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 40 --><ScalarVariable name="numerics.settle" valueReference="32" description="settle the liquid at initialisation so that it starts at rest in hydrostatic equilibrium (formulation eq. 80; one first-mode period under a drag, let go over half a period more, then the clock starts at 0): 0 off, 1 on, 2 auto (on for a layer in a walled tank under gravity on from the start)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
-    <!-- 40 --><ScalarVariable name="tank.acceleration.x" valueReference="100" description="acceleration of the tank's reference point (the pivot, tank.reference_point) relative to an inertial frame, along x (tank axes)" causality="input" variability="continuous">
+    <!-- 41 --><ScalarVariable name="tank.acceleration.x" valueReference="100" description="acceleration of the tank's reference point (the pivot, tank.reference_point) relative to an inertial frame, along x (tank axes)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 41 --><ScalarVariable name="tank.acceleration.y" valueReference="101" description="acceleration of the reference point along y (tank axes; no effect in 2D)" causality="input" variability="continuous">
+    <!-- 42 --><ScalarVariable name="tank.acceleration.y" valueReference="101" description="acceleration of the reference point along y (tank axes; no effect in 2D)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 42 --><ScalarVariable name="tank.acceleration.z" valueReference="102" description="acceleration of the reference point along z, up (tank axes)" causality="input" variability="continuous">
+    <!-- 43 --><ScalarVariable name="tank.acceleration.z" valueReference="102" description="acceleration of the reference point along z, up (tank axes)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 43 --><ScalarVariable name="tank.angle.x" valueReference="103" description="roll: the tank's attitude angle about its x axis; tank to world R = Rz(angle.z) Ry(angle.y) Rx(angle.x), which turns gravity into tank axes (must be 0 in 2D)" causality="input" variability="continuous">
+    <!-- 44 --><ScalarVariable name="tank.angle.x" valueReference="103" description="roll: the tank's attitude angle about its x axis; tank to world R = Rz(angle.z) Ry(angle.y) Rx(angle.x), which turns gravity into tank axes (must be 0 in 2D)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 44 --><ScalarVariable name="tank.angle.y" valueReference="104" description="pitch: the attitude angle about y; positive lowers the +x end (gravity in tank axes g (sin, 0, -cos))" causality="input" variability="continuous">
+    <!-- 45 --><ScalarVariable name="tank.angle.y" valueReference="104" description="pitch: the attitude angle about y; positive lowers the +x end (gravity in tank axes g (sin, 0, -cos))" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 45 --><ScalarVariable name="tank.angle.z" valueReference="105" description="yaw: the attitude angle about z (must be 0 in 2D)" causality="input" variability="continuous">
+    <!-- 46 --><ScalarVariable name="tank.angle.z" valueReference="105" description="yaw: the attitude angle about z (must be 0 in 2D)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 46 --><ScalarVariable name="tank.angular_velocity.x" valueReference="106" description="angular velocity of the tank about x (tank axes, about the pivot; must be 0 in 2D)" causality="input" variability="continuous">
+    <!-- 47 --><ScalarVariable name="tank.angular_velocity.x" valueReference="106" description="angular velocity of the tank about x (tank axes, about the pivot; must be 0 in 2D)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- 47 --><ScalarVariable name="tank.angular_velocity.y" valueReference="107" description="angular velocity about y (tank axes)" causality="input" variability="continuous">
+    <!-- 48 --><ScalarVariable name="tank.angular_velocity.y" valueReference="107" description="angular velocity about y (tank axes)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- 48 --><ScalarVariable name="tank.angular_velocity.z" valueReference="108" description="angular velocity about z (tank axes; must be 0 in 2D)" causality="input" variability="continuous">
+    <!-- 49 --><ScalarVariable name="tank.angular_velocity.z" valueReference="108" description="angular velocity about z (tank axes; must be 0 in 2D)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- 49 --><ScalarVariable name="tank.angular_acceleration.x" valueReference="109" description="angular acceleration of the tank about x (tank axes; must be 0 in 2D)" causality="input" variability="continuous">
+    <!-- 50 --><ScalarVariable name="tank.angular_acceleration.x" valueReference="109" description="angular acceleration of the tank about x (tank axes; must be 0 in 2D)" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
-    <!-- 50 --><ScalarVariable name="tank.angular_acceleration.y" valueReference="110" description="angular acceleration about y (tank axes)" causality="input" variability="continuous">
+    <!-- 51 --><ScalarVariable name="tank.angular_acceleration.y" valueReference="110" description="angular acceleration about y (tank axes)" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
-    <!-- 51 --><ScalarVariable name="tank.angular_acceleration.z" valueReference="111" description="angular acceleration about z (tank axes; must be 0 in 2D)" causality="input" variability="continuous">
+    <!-- 52 --><ScalarVariable name="tank.angular_acceleration.z" valueReference="111" description="angular acceleration about z (tank axes; must be 0 in 2D)" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
-    <!-- 52 --><ScalarVariable name="force.x" valueReference="200" description="total force of the liquid on the tank along x, mean over the last communication step (its impulse / the step)" causality="output" variability="continuous" initial="calculated">
+    <!-- 53 --><ScalarVariable name="force.x" valueReference="200" description="total force of the liquid on the tank along x, mean over the last communication step (its impulse / the step)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 53 --><ScalarVariable name="force.y" valueReference="201" description="total force of the liquid on the tank along y, mean over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <!-- 54 --><ScalarVariable name="force.y" valueReference="201" description="total force of the liquid on the tank along y, mean over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 54 --><ScalarVariable name="force.z" valueReference="202" description="total force of the liquid on the tank along z, mean over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <!-- 55 --><ScalarVariable name="force.z" valueReference="202" description="total force of the liquid on the tank along z, mean over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 55 --><ScalarVariable name="sloshing_force.x" valueReference="203" description="force.x minus that of the liquid frozen rigid at its centre of mass at t = 0, m (g - a_c) (formulation eq. 82), mean over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <!-- 56 --><ScalarVariable name="sloshing_force.x" valueReference="203" description="force.x minus that of the liquid frozen rigid at its centre of mass at t = 0, m (g - a_c) (formulation eq. 82), mean over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 56 --><ScalarVariable name="sloshing_force.y" valueReference="204" description="force.y minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
+    <!-- 57 --><ScalarVariable name="sloshing_force.y" valueReference="204" description="force.y minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 57 --><ScalarVariable name="sloshing_force.z" valueReference="205" description="force.z minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
+    <!-- 58 --><ScalarVariable name="sloshing_force.z" valueReference="205" description="force.z minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 58 --><ScalarVariable name="moment.x" valueReference="206" description="moment of the liquid's force about the pivot tank.reference_point, x (tank axes), mean over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <!-- 59 --><ScalarVariable name="moment.x" valueReference="206" description="moment of the liquid's force about the pivot tank.reference_point, x (tank axes), mean over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 59 --><ScalarVariable name="moment.y" valueReference="207" description="moment of the liquid's force about the pivot, y" causality="output" variability="continuous" initial="calculated">
+    <!-- 60 --><ScalarVariable name="moment.y" valueReference="207" description="moment of the liquid's force about the pivot, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 60 --><ScalarVariable name="moment.z" valueReference="208" description="moment of the liquid's force about the pivot, z" causality="output" variability="continuous" initial="calculated">
+    <!-- 61 --><ScalarVariable name="moment.z" valueReference="208" description="moment of the liquid's force about the pivot, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 61 --><ScalarVariable name="kinetic_energy" valueReference="209" description="kinetic energy of the liquid relative to the tank" causality="output" variability="continuous" initial="calculated">
+    <!-- 62 --><ScalarVariable name="kinetic_energy" valueReference="209" description="kinetic energy of the liquid relative to the tank" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 62 --><ScalarVariable name="probe_left.elevation" valueReference="210" description="free-surface elevation above the still level 5 % of the length in from the left wall (x = 0)" causality="output" variability="continuous" initial="calculated">
+    <!-- 63 --><ScalarVariable name="probe_left.elevation" valueReference="210" description="free-surface elevation above the still level 5 % of the length in from the left wall (x = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 63 --><ScalarVariable name="probe_right.elevation" valueReference="211" description="free-surface elevation above the still level 5 % of the length in from the right wall" causality="output" variability="continuous" initial="calculated">
+    <!-- 64 --><ScalarVariable name="probe_right.elevation" valueReference="211" description="free-surface elevation above the still level 5 % of the length in from the right wall" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 64 --><ScalarVariable name="solver.dt" valueReference="212" description="size of the last internal time step" causality="output" variability="continuous" initial="calculated">
+    <!-- 65 --><ScalarVariable name="solver.dt" valueReference="212" description="size of the last internal time step" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 65 --><ScalarVariable name="solver.steps" valueReference="213" description="internal time steps since the start" causality="output" variability="discrete" initial="calculated">
+    <!-- 66 --><ScalarVariable name="solver.steps" valueReference="213" description="internal time steps since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 66 --><ScalarVariable name="energy.internal" valueReference="214" description="internal (compression) energy of the weakly compressible liquid, sum m e(rho)" causality="output" variability="continuous" initial="calculated">
+    <!-- 67 --><ScalarVariable name="energy.internal" valueReference="214" description="internal (compression) energy of the weakly compressible liquid, sum m e(rho)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 67 --><ScalarVariable name="work.pressure" valueReference="215" description="work of the pressure forces on the liquid since the start (liquid and wall neighbours)" causality="output" variability="continuous" initial="calculated">
+    <!-- 68 --><ScalarVariable name="work.pressure" valueReference="215" description="work of the pressure forces on the liquid since the start (liquid and wall neighbours)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 68 --><ScalarVariable name="work.compression" valueReference="216" description="internal energy the continuity equation put into the liquid since the start; with work.pressure it cancels in the liquid, their sum is what the walls and the discretisation exchange" causality="output" variability="continuous" initial="calculated">
+    <!-- 69 --><ScalarVariable name="work.compression" valueReference="216" description="internal energy the continuity equation put into the liquid since the start; with work.pressure it cancels in the liquid, their sum is what the walls and the discretisation exchange" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 69 --><ScalarVariable name="work.artificial_viscosity" valueReference="217" description="work of the artificial viscosity since the start (&lt;= 0: its dissipation)" causality="output" variability="continuous" initial="calculated">
+    <!-- 70 --><ScalarVariable name="work.artificial_viscosity" valueReference="217" description="work of the artificial viscosity since the start (&lt;= 0: its dissipation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 70 --><ScalarVariable name="work.laminar_viscosity" valueReference="218" description="work of the laminar viscosity since the start (&lt;= 0: its dissipation)" causality="output" variability="continuous" initial="calculated">
+    <!-- 71 --><ScalarVariable name="work.laminar_viscosity" valueReference="218" description="work of the laminar viscosity since the start (&lt;= 0: its dissipation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 71 --><ScalarVariable name="work.surface_tension" valueReference="219" description="work of the surface-tension force since the start" causality="output" variability="continuous" initial="calculated">
+    <!-- 72 --><ScalarVariable name="work.surface_tension" valueReference="219" description="work of the surface-tension force since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 72 --><ScalarVariable name="work.tank_motion" valueReference="220" description="work of the tank's motion on the liquid since the start: its inertial forces (eq. 82) and gravity turning in tank axes" causality="output" variability="continuous" initial="calculated">
+    <!-- 73 --><ScalarVariable name="work.tank_motion" valueReference="220" description="work of the tank's motion on the liquid since the start: its inertial forces (eq. 82) and gravity turning in tank axes" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 73 --><ScalarVariable name="work.density_diffusion" valueReference="221" description="internal energy the delta-SPH density diffusion put into the liquid since the start" causality="output" variability="continuous" initial="calculated">
+    <!-- 74 --><ScalarVariable name="work.density_diffusion" valueReference="221" description="internal energy the delta-SPH density diffusion put into the liquid since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 74 --><ScalarVariable name="work.side_walls" valueReference="223" description="work of the 2D slice's front and back walls (physics.side_walls) on the liquid since the start (&lt;= 0 over a period: their dissipation)" causality="output" variability="continuous" initial="calculated">
+    <!-- 75 --><ScalarVariable name="work.side_walls" valueReference="223" description="work of the 2D slice's front and back walls (physics.side_walls) on the liquid since the start (&lt;= 0 over a period: their dissipation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 75 --><ScalarVariable name="work.wall_model" valueReference="224" description="work of the modelled Stokes layers of the tank's walls (physics.wall_model) on the liquid since the start (&lt;= 0 over a period: their dissipation)" causality="output" variability="continuous" initial="calculated">
+    <!-- 76 --><ScalarVariable name="work.wall_model" valueReference="224" description="work of the modelled Stokes layers of the tank's walls (physics.wall_model) on the liquid since the start (&lt;= 0 over a period: their dissipation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 76 --><ScalarVariable name="energy.budget_residual" valueReference="222" description="change of kinetic + potential + internal energy since the start minus the sum of the works: the time integration's share" causality="output" variability="continuous" initial="calculated">
+    <!-- 77 --><ScalarVariable name="energy.budget_residual" valueReference="222" description="change of kinetic + potential + internal energy since the start minus the sum of the works: the time integration's share" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 77 --><ScalarVariable name="force_instant.x" valueReference="225" description="force.x at the communication point" causality="output" variability="continuous" initial="calculated">
+    <!-- 78 --><ScalarVariable name="force_instant.x" valueReference="225" description="force.x at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 78 --><ScalarVariable name="force_instant.y" valueReference="226" description="force.y at the communication point" causality="output" variability="continuous" initial="calculated">
+    <!-- 79 --><ScalarVariable name="force_instant.y" valueReference="226" description="force.y at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 79 --><ScalarVariable name="force_instant.z" valueReference="227" description="force.z at the communication point" causality="output" variability="continuous" initial="calculated">
+    <!-- 80 --><ScalarVariable name="force_instant.z" valueReference="227" description="force.z at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 80 --><ScalarVariable name="sloshing_force_instant.x" valueReference="228" description="sloshing_force.x at the communication point" causality="output" variability="continuous" initial="calculated">
+    <!-- 81 --><ScalarVariable name="sloshing_force_instant.x" valueReference="228" description="sloshing_force.x at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 81 --><ScalarVariable name="sloshing_force_instant.y" valueReference="229" description="sloshing_force.y at the communication point" causality="output" variability="continuous" initial="calculated">
+    <!-- 82 --><ScalarVariable name="sloshing_force_instant.y" valueReference="229" description="sloshing_force.y at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 82 --><ScalarVariable name="sloshing_force_instant.z" valueReference="230" description="sloshing_force.z at the communication point" causality="output" variability="continuous" initial="calculated">
+    <!-- 83 --><ScalarVariable name="sloshing_force_instant.z" valueReference="230" description="sloshing_force.z at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 83 --><ScalarVariable name="moment_instant.x" valueReference="231" description="moment.x at the communication point" causality="output" variability="continuous" initial="calculated">
+    <!-- 84 --><ScalarVariable name="moment_instant.x" valueReference="231" description="moment.x at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 84 --><ScalarVariable name="moment_instant.y" valueReference="232" description="moment.y at the communication point" causality="output" variability="continuous" initial="calculated">
+    <!-- 85 --><ScalarVariable name="moment_instant.y" valueReference="232" description="moment.y at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 85 --><ScalarVariable name="moment_instant.z" valueReference="233" description="moment.z at the communication point" causality="output" variability="continuous" initial="calculated">
+    <!-- 86 --><ScalarVariable name="moment_instant.z" valueReference="233" description="moment.z at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 86 --><ScalarVariable name="sloshing_moment.x" valueReference="234" description="moment.x minus that of the liquid frozen rigid as it stood at t = 0, m r_c x (g - a) - I dw/dt - w x (I w) about the pivot (formulation eq. 82), mean over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <!-- 87 --><ScalarVariable name="sloshing_moment.x" valueReference="234" description="moment.x minus that of the liquid frozen rigid as it stood at t = 0, m r_c x (g - a) - I dw/dt - w x (I w) about the pivot (formulation eq. 82), mean over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 87 --><ScalarVariable name="sloshing_moment.y" valueReference="235" description="moment.y minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
+    <!-- 88 --><ScalarVariable name="sloshing_moment.y" valueReference="235" description="moment.y minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 88 --><ScalarVariable name="sloshing_moment.z" valueReference="236" description="moment.z minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
+    <!-- 89 --><ScalarVariable name="sloshing_moment.z" valueReference="236" description="moment.z minus that of the liquid frozen rigid" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 89 --><ScalarVariable name="sloshing_moment_instant.x" valueReference="237" description="sloshing_moment.x at the communication point" causality="output" variability="continuous" initial="calculated">
+    <!-- 90 --><ScalarVariable name="sloshing_moment_instant.x" valueReference="237" description="sloshing_moment.x at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 90 --><ScalarVariable name="sloshing_moment_instant.y" valueReference="238" description="sloshing_moment.y at the communication point" causality="output" variability="continuous" initial="calculated">
+    <!-- 91 --><ScalarVariable name="sloshing_moment_instant.y" valueReference="238" description="sloshing_moment.y at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 91 --><ScalarVariable name="sloshing_moment_instant.z" valueReference="239" description="sloshing_moment.z at the communication point" causality="output" variability="continuous" initial="calculated">
+    <!-- 92 --><ScalarVariable name="sloshing_moment_instant.z" valueReference="239" description="sloshing_moment.z at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
@@ -339,9 +341,9 @@
       <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
+      <Unknown index="92"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
@@ -381,6 +383,7 @@
       <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
+      <Unknown index="92"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

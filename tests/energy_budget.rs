@@ -102,3 +102,36 @@ fn the_budget_is_the_same_for_any_thread_count() {
     };
     assert_eq!(run_with(1), run_with(2));
 }
+
+/// Eq. 90: with the walls as the liquid's images the budget closes, and the walls' pressure does
+/// work only through the liquid's compression. An image's density is its particle's, so each
+/// image pair's pressure work is matched by the continuity term of the same pair, as a liquid
+/// pair's is; what is left is the pressure's continuation along gravity and the time
+/// integration. With wall particles the walls' share m_w p_w / rho_w^2 does work that no
+/// internal energy matches (eq. 49: the walls' density is not evolved; docs/validation.md 6d).
+/// The metre tank, free-slip, L/20, two periods of its free decay at the CFL factor of the
+/// closure test above.
+#[test]
+fn with_the_walls_as_images_the_pressure_works_through_the_compression_alone() {
+    let tank = |images: bool| {
+        let mut s = slosh::studies::scenes::example_scene("free_decay");
+        s.physics.wall_slip = WallSlip::FreeSlip;
+        s.physics.wall_images = images;
+        s.numerics.dx = s.tank.length / 20.0;
+        s.numerics.cfl = 0.25;
+        s.output.end_time = 2.0 * 2.0 * std::f64::consts::PI / 11.888;
+        s.output.interval = s.output.end_time / 40.0;
+        s
+    };
+    let unmatched =
+        |rows: &[Diagnostics]| rows.iter().map(|d| (d.work.pressure + d.work.compression).abs()).fold(0.0, f64::max);
+    let (particles, images) = (rows(&tank(false)), rows(&tank(true)));
+    let scale = sloshing_energy(&tank(true));
+    let (by_particles, by_images) = (unmatched(&particles), unmatched(&images));
+    let (residual, residual_particles) = (largest_residual(&images), largest_residual(&particles));
+    println!(
+        "sloshing energy {scale:e} J; largest |pressure + compression| {by_particles:e} J with wall particles, {by_images:e} J with images; residual {residual_particles:e} and {residual:e} J"
+    );
+    assert!(residual < 2e-3 * scale, "residual {residual:e} J against a sloshing energy of {scale:e} J");
+    assert!(by_images < 0.1 * by_particles, "{by_images:e} J against {by_particles:e} J");
+}

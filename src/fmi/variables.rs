@@ -517,6 +517,13 @@ pub static VARIABLES: &[Variable] = &[
         "the no-slip walls' Stokes layers as a wall shear on the liquid beside them (formulation eq. 77) instead of resolved by the laminar term: 0 off, 1 on, 2 auto (on where the layer is thinner than one particle spacing)",
         switch!(scene.physics.wall_model),
     ),
+    parameter(
+        "physics.wall_images",
+        40,
+        NO_UNIT,
+        "the liquid's images across the tank's walls stand for the wall particles in continuity and momentum (formulation eq. 90), so that the walls' pressure does work only through the liquid's compression; false: the wall particles' extrapolated state (eqs. 48-49). For smooth flows, not impacts",
+        boolean!(scene.physics.wall_images),
+    ),
     enumeration(
         "numerics.settle",
         32,

@@ -263,6 +263,12 @@ pub struct Physics {
     /// instead of resolved by the laminar term. `auto`: where the layer is thinner than
     /// `resolve::WALL_MODEL_BELOW` particle spacings.
     pub wall_model: Switch,
+    /// The liquid's images across the tank's plane walls take the wall particles' place in
+    /// continuity and momentum (eq. 90), so that the walls' pressure does work only through the
+    /// liquid's own compression; off (the default), the wall particles' extrapolated state
+    /// (eqs. 48-49). For smooth flows: it lets particles through the floor in a dam break
+    /// (docs/validation.md 6e).
+    pub wall_images: bool,
     pub body_force: bool,
     pub wall_slip: WallSlip,
 }
@@ -438,6 +444,7 @@ impl Default for Physics {
             laminar_viscosity: Switch::On,
             side_walls: Switch::Auto,
             wall_model: Switch::Auto,
+            wall_images: false,
             body_force: true,
             wall_slip: WallSlip::NoSlip,
         }

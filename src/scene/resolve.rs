@@ -186,6 +186,11 @@ impl Scene {
         if self.sloshes() {
             lines.push(resolved.damping_report(self));
         }
+        if self.physics.wall_images {
+            lines.push(
+                "walls: the liquid's images across them in continuity and momentum (eq. 90), for smooth flows".into(),
+            );
+        }
         lines.push(match resolved.settling {
             Some(s) => format!(
                 "settled start (eq. 80): {:.4} s under a drag of {:.1} /s, let go over {:.4} s, before t = 0",

@@ -67,6 +67,13 @@ impl Scene {
                 "is for a 2D slice: a 3D tank has its side walls as particles (use \"auto\" or false)",
             ));
         }
+        if self.physics.wall_images && (resolved.pairwise.is_some() || !self.tank.walls) {
+            return Err(invalid(
+                "physics.wall_images",
+                "true",
+                "needs the tank's walls and no pairwise force, whose walls pull the liquid as particles",
+            ));
+        }
         if self.numerics.settle == Switch::On && !self.can_settle() {
             return Err(invalid(
                 "numerics.settle",
@@ -319,4 +326,20 @@ fn available_memory_bytes() -> u64 {
             Some(kib * 1024)
         })
         .unwrap_or(16 << 30)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::SurfaceTensionModel;
+
+    #[test]
+    fn the_walls_as_images_refuse_the_pairwise_force() {
+        let mut scene = Scene::default();
+        scene.physics.wall_images = true;
+        assert!(scene.validate().is_ok());
+        scene.surface_tension.model = SurfaceTensionModel::Pairwise;
+        let error = scene.validate().unwrap_err().to_string();
+        assert!(error.contains("physics.wall_images"), "{error}");
+    }
 }

@@ -10,6 +10,7 @@ use crate::solver::state::{Frozen, Rigid};
 use crate::sph::contact_angle::ContactAngle;
 use crate::sph::eos::Tait;
 use crate::sph::kernel::WendlandC2;
+use crate::sph::mirror::Mirrors;
 use crate::sph::newmark::Newmark;
 use crate::sph::pairwise_force::Pairwise;
 use crate::sph::stokes_layer::StokesLayer;
@@ -53,6 +54,9 @@ pub struct Config<const D: usize> {
     pub tank_extent: SVector<f64, D>,
     /// Whether the tank has wall particles (false: a free droplet).
     pub walls: bool,
+    /// Whether the liquid's images stand for the wall particles in continuity and momentum
+    /// (eq. 90; `mirrors`).
+    pub wall_images: bool,
     pub periodic_x: Option<f64>,
     /// The CSF models (eqs. 25-36, 40); None when off.
     pub csf: Option<Csf>,
@@ -109,6 +113,7 @@ impl<const D: usize> Config<D> {
             min_dt: n.min_dt_fraction * n.cfl * h / c0,
             tank_extent: geometry::tank_extent(scene),
             walls: scene.tank.walls,
+            wall_images: scene.physics.wall_images,
             periodic_x: scene.tank.periodic_x.then_some(scene.tank.length),
             csf: csf(scene, resolved.surface_tension),
             pairwise: resolved.pairwise,
@@ -124,6 +129,16 @@ impl<const D: usize> Config<D> {
     /// 78), or B_i over the liquid and the colour gradient of the CSF's normals (eq. 25).
     pub fn renormalises(&self) -> bool {
         self.density_diffusion == DensityDiffusion::Renormalised || self.reconstructed_viscosity || self.csf.is_some()
+    }
+
+    /// The tank's plane walls as mirrors within the kernel's reach (eqs. 88, 90); a periodic
+    /// axis has none.
+    pub fn mirrors(&self) -> Mirrors<D> {
+        Mirrors {
+            extent: self.tank_extent,
+            walled: std::array::from_fn(|axis| !(axis == 0 && self.periodic_x.is_some())),
+            reach: self.kernel.support(),
+        }
     }
 
     /// What the liquid `frozen` rigid would feel and give at time t (the rigid part of the

@@ -5,13 +5,13 @@
 //!
 //! | pass | computes | terms (docs/formulation.md) |
 //! | --- | --- | --- |
-//! | `drift` | predicted velocities u_p, the continuity rate at mid-step, densities and positions at the end of the step | eqs. 18, 61-62 |
+//! | `drift` | predicted velocities u_p, the continuity rate at mid-step (the walls' part from the wall particles or the images), densities and positions at the end of the step | eqs. 18, 61-62, 90 |
 //! | `evaluate`: pressures | p of each liquid particle | eq. 15 |
 //! | `extrapolate_walls` | wall pressure, density and no-slip velocity | eqs. 48-49 (Adami et al. 2012) |
 //! | `renormalise` | L_i and the renormalised density gradients; with eq. 78 the velocity gradients' divergence-free part; with the CSF the liquid part of its normals' sums | eqs. 20-21, 25, 78 |
 //! | `surface_tension_pass` | the CSF normals (the walls and images on top of that liquid part), their smoothing near the surface, the CSF acceleration | eqs. 25-36, 40 |
 //! | `fluid_pair_rates` | pressure, artificial and laminar viscosity, pairwise force and density diffusion of each liquid pair, once for both | eqs. 16-17, 19, 39, 50, 78-79 |
-//! | `fluid_rates` | the same terms from the wall neighbours, body force, surface tension, the 2D side walls' friction and the wall model, the loads on the tank | eqs. 16-17, 39, 44, 50, 66, 76-79 |
+//! | `fluid_rates` | the same terms from the wall neighbours or the liquid's images across the walls, body force, surface tension, the 2D side walls' friction and the wall model, the loads on the tank | eqs. 16-17, 39, 44, 50, 66, 76-79, 90 |
 //! | `correct` | velocities (and positions for beta > 0) | eqs. 37-38, 61 |
 //! | `limits` | the stability limits of the next step | eq. 60 |
 
@@ -27,7 +27,7 @@ use crate::sph::boundary::WallSums;
 use crate::sph::continuity;
 use crate::sph::eos::Tait;
 use crate::sph::kernel::WendlandC2;
-use crate::sph::mirror::Mirrors;
+use crate::sph::mirror;
 use crate::sph::momentum;
 use crate::sph::neighbours::CellGrid;
 use crate::sph::pairwise_force::Pairwise;
@@ -307,7 +307,8 @@ pub(super) fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, sc
 
 /// Eq. 18's velocity divergence of each liquid particle at the mid-step positions, with the
 /// predicted velocities: each liquid pair once, given to both (its term is symmetric), then
-/// each particle's walls, at rest in the tank frame.
+/// each particle's walls, at rest in the tank frame, or the liquid's images across them
+/// (eq. 90).
 fn continuity_at_midstep<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &mut Scratch<D>) {
     let (kernel, grid, u_p, instructions) =
         (config.kernel, &scratch.grid, scratch.predicted_velocity.as_slice(), &config.instructions);
@@ -327,16 +328,31 @@ fn continuity_at_midstep<const D: usize>(config: &Config<D>, p: &Particles<D>, s
         },
         |_, _| (),
     );
+    let (mirrors, positions) = (config.mirrors(), p.position.as_slice());
     by_slot.par_iter_mut().enumerate().for_each(|(slot, rate)| {
-        let u_i = u_p[grid.fluid_particle(slot)];
+        let i = grid.fluid_particle(slot);
+        let u_i = u_p[i];
         instructions.run(
             #[inline(always)]
             || {
-                grid.for_each_wall_neighbour(
-                    grid.fluid_position(slot),
-                    #[inline(always)]
-                    |w, x_iw, r| *rate += continuity::velocity_divergence(mass[w], &u_i, &kernel.gradient(&x_iw, r)),
-                )
+                if config.wall_images {
+                    // eq. 90: each image's u_ij' . grad W(x_ij'), both reflected; i's own images too
+                    mirrors.for_each_image(&positions[i], |image| {
+                        grid.for_each_fluid_neighbour(positions, &image.point, |j, x, r| {
+                            let u_ij = u_i - image.reflect(&u_p[j]);
+                            *rate +=
+                                continuity::velocity_divergence(mass[j], &u_ij, &kernel.gradient(&image.reflect(&x), r))
+                        })
+                    })
+                } else {
+                    grid.for_each_wall_neighbour(
+                        grid.fluid_position(slot),
+                        #[inline(always)]
+                        |w, x_iw, r| {
+                            *rate += continuity::velocity_divergence(mass[w], &u_i, &kernel.gradient(&x_iw, r))
+                        },
+                    )
+                }
             },
         )
     });
@@ -655,11 +671,7 @@ fn csf_neighbourhood<'a, const D: usize>(
         mass: &p.mass,
         density: &p.density,
         n_fluid: p.n_fluid,
-        mirrors: (config.walls && config.csf.is_some_and(|csf| csf.mirror_walls)).then_some(Mirrors {
-            extent: config.tank_extent,
-            walled: std::array::from_fn(|axis| !(axis == 0 && config.periodic_x.is_some())),
-            reach: config.kernel.support(),
-        }),
+        mirrors: (config.walls && config.csf.is_some_and(|csf| csf.mirror_walls)).then(|| config.mirrors()),
     }
 }
 
@@ -923,8 +935,9 @@ fn fluid_pair_rates<const D: usize>(
 }
 
 /// The rest of eq. 16 and the delta-SPH rate of the liquid particle in `slot`, on top of its
-/// liquid pairs' sums: its wall neighbours (and what they take), the body force, the surface
-/// tension, eqs. 76-77. Inlined into the instruction set's clone (`Instructions::run`).
+/// liquid pairs' sums: its wall neighbours or the liquid's images across the walls (eq. 90;
+/// and what they take), the body force, the surface tension, eqs. 76-77. Inlined into the
+/// instruction set's clone (`Instructions::run`).
 #[inline(always)]
 fn fluid_rates<const D: usize>(
     config: &Config<D>,
@@ -935,44 +948,15 @@ fn fluid_rates<const D: usize>(
     slot: usize,
     pairs: &PairRates<D>,
 ) -> Rates<D> {
-    let (nf, terms) = (p.n_fluid, *terms);
-    let (neighbours, wall_normals) = (scratch.neighbours.as_slice(), scratch.wall_normals.as_slice());
-    let grid = &scratch.grid;
-    let i = grid.fluid_particle(slot);
-    let (x_i, me) = (p.position[i], neighbours[i]);
+    let i = scratch.grid.fluid_particle(slot);
+    let (x_i, me) = (p.position[i], scratch.neighbours[i]);
     let (u_i, m_i, reference) = (me.velocity, me.mass, config.reference_point);
     let mut rates = Rates { acceleration: pairs.acceleration, diffusion: pairs.diffusion, ..Rates::default() };
-    let sums = &mut rates;
-    grid.for_each_wall_neighbour(
-        grid.fluid_position(slot),
-        #[inline(always)]
-        move |w, x_iw, r| {
-            let rates = &mut *sums;
-            let n = &neighbours[w];
-            let u_iw = u_i - n.velocity;
-            // Walls are at rest in the tank frame. Choosing the scalar u . x rather than the
-            // vector u: without AVX a vector select costs 7 instructions.
-            let approach_seen = if terms.reconstructed {
-                // the wall's tangential velocity is the liquid's: only the normal approach
-                let normal = &wall_normals[w - nf];
-                u_i.dot(normal) * x_iw.dot(normal)
-            } else {
-                u_i.dot(&x_iw)
-            };
-            let s = terms.shared(r, &me, n, u_iw.dot(&x_iw), approach_seen);
-            let side = terms.side(&s, &x_iw, &u_i, &u_iw, n.mass, terms.laminar_walls);
-            let (pairwise, pairwise_power) = terms.pairwise_from_wall(&x_iw, r, &u_i, m_i);
-            let acc = side.acceleration + pairwise;
-            rates.power.pressure += side.pressure;
-            rates.power.artificial_viscosity += side.artificial_viscosity;
-            rates.power.laminar_viscosity += side.laminar_viscosity;
-            rates.power.surface_tension += pairwise_power;
-            rates.acceleration += acc;
-            rates.wall_acceleration += acc;
-            let arm = to_world(&(x_i - x_iw)) - reference;
-            rates.wall_moment += arm.cross(&to_world(&(-acc * m_i)));
-        },
-    );
+    if config.wall_images {
+        image_pairs(config, terms, frame, p, scratch, i, &mut rates);
+    } else {
+        wall_pairs(terms, p, scratch, slot, reference, &mut rates);
+    }
     let (body, tank_motion) = frame.body_acceleration_and_power(&x_i, &u_i);
     rates.acceleration += body;
     rates.power.tank_motion = tank_motion;
@@ -991,6 +975,123 @@ fn fluid_rates<const D: usize>(
     }
     rates.diffusion = continuity::diffusion_rate(config.delta, config.h, config.eos.c0, rates.diffusion);
     rates
+}
+
+impl<const D: usize> Rates<D> {
+    /// What a wall pair's (or an image's) side gives liquid particle i of mass m_i: its
+    /// acceleration `a` and powers to i, the reaction to the tank at `at`.
+    #[inline(always)]
+    fn add_from_wall(
+        &mut self,
+        side: &Side<D>,
+        a: &SVector<f64, D>,
+        at: &SVector<f64, D>,
+        reference: &Vector3<f64>,
+        m_i: f64,
+    ) {
+        self.power.pressure += side.pressure;
+        self.power.artificial_viscosity += side.artificial_viscosity;
+        self.power.laminar_viscosity += side.laminar_viscosity;
+        self.acceleration += a;
+        self.wall_acceleration += a;
+        self.wall_moment += (to_world(at) - reference).cross(&to_world(&(-a * m_i)));
+    }
+}
+
+/// Eqs. 16-17, 39, 50, 78-79 on the liquid particle in `slot` from its wall neighbours, whose
+/// state `extrapolate_walls` made (eqs. 48-49).
+#[inline(always)]
+fn wall_pairs<const D: usize>(
+    terms: &PairTerms<D>,
+    p: &Particles<D>,
+    scratch: &Scratch<D>,
+    slot: usize,
+    reference: Vector3<f64>,
+    rates: &mut Rates<D>,
+) {
+    let (nf, terms) = (p.n_fluid, *terms);
+    let (neighbours, wall_normals) = (scratch.neighbours.as_slice(), scratch.wall_normals.as_slice());
+    let grid = &scratch.grid;
+    let i = grid.fluid_particle(slot);
+    let (x_i, me) = (p.position[i], neighbours[i]);
+    let (u_i, m_i) = (me.velocity, me.mass);
+    grid.for_each_wall_neighbour(
+        grid.fluid_position(slot),
+        #[inline(always)]
+        move |w, x_iw, r| {
+            let n = &neighbours[w];
+            let u_iw = u_i - n.velocity;
+            // Walls are at rest in the tank frame. Choosing the scalar u . x rather than the
+            // vector u: without AVX a vector select costs 7 instructions.
+            let approach_seen = if terms.reconstructed {
+                // the wall's tangential velocity is the liquid's: only the normal approach
+                let normal = &wall_normals[w - nf];
+                u_i.dot(normal) * x_iw.dot(normal)
+            } else {
+                u_i.dot(&x_iw)
+            };
+            let s = terms.shared(r, &me, n, u_iw.dot(&x_iw), approach_seen);
+            let side = terms.side(&s, &x_iw, &u_i, &u_iw, n.mass, terms.laminar_walls);
+            let (pairwise, pairwise_power) = terms.pairwise_from_wall(&x_iw, r, &u_i, m_i);
+            rates.power.surface_tension += pairwise_power;
+            rates.add_from_wall(&side, &(side.acceleration + pairwise), &(x_i - x_iw), &reference, m_i);
+        },
+    );
+}
+
+/// Eq. 90: eqs. 16-17, 50, 78-79 on liquid particle i from the images of the liquid across the
+/// walls, which stand for them. Image j' carries j's mass and density, its velocity and
+/// velocity gradient reflected, and its pressure continued along the body force, neither
+/// pressure below 0; the laminar term sees -u_j at a no-slip wall. What they give i the walls
+/// take, at the image. No density diffusion: across the walls, as with wall particles, the
+/// liquid exchanges none.
+#[inline(always)]
+fn image_pairs<const D: usize>(
+    config: &Config<D>,
+    terms: &PairTerms<D>,
+    frame: &TankFrame<D>,
+    p: &Particles<D>,
+    scratch: &Scratch<D>,
+    i: usize,
+    rates: &mut Rates<D>,
+) {
+    let terms = *terms;
+    let (neighbours, gradients) = (scratch.neighbours.as_slice(), scratch.divergence_free_gradients.as_slice());
+    let (x_i, mut me) = (p.position[i], neighbours[i]);
+    let (u_i, m_i, reference) = (me.velocity, me.mass, config.reference_point);
+    // The walls push and never pull: under tension a particle would follow its own image into
+    // the wall (the resonant default tank went unstable within 0.1 s).
+    me.p_over_rho2 = me.p_over_rho2.max(0.0);
+    config.mirrors().for_each_image(&x_i, |image| {
+        // the body acceleration at the wall, as eq. 49 takes it at a wall particle
+        let body = frame.body_acceleration(&((x_i + image.point) * 0.5), &SVector::zeros());
+        scratch.grid.for_each_fluid_neighbour(&p.position, &image.point, |j, x, r| {
+            let x_ij = image.reflect(&x);
+            let mut n = neighbours[j];
+            n.velocity = image.reflect(&n.velocity);
+            let offset = x_i - x_ij - p.position[j];
+            let pressure = mirror::continued_pressure(p.pressure[j], n.density, &body, &offset);
+            n.p_over_rho2 = pressure.max(0.0) * n.inv_density * n.inv_density;
+            let u_ij = u_i - n.velocity;
+            let approach = u_ij.dot(&x_ij);
+            let approach_seen = if terms.reconstructed {
+                // the image's velocity gradient is F G_j F: its strain along x_ij' is G_j's along x
+                viscosity::reconstructed_approach(
+                    approach,
+                    x_ij.dot(&(gradients[i] * x_ij)),
+                    x.dot(&(gradients[j] * x)),
+                )
+            } else {
+                approach
+            };
+            // no-slip: the image moves against its particle (-u_j); free-slip walls, as wall
+            // particles, have no laminar pairs
+            let u_ij_laminar = u_i + neighbours[j].velocity;
+            let s = terms.shared(r, &me, &n, u_ij_laminar.dot(&x_ij), approach_seen);
+            let side = terms.side(&s, &x_ij, &u_i, &u_ij_laminar, n.mass, terms.laminar_walls);
+            rates.add_from_wall(&side, &side.acceleration, &(x_i - x_ij), &reference, m_i);
+        })
+    });
 }
 
 #[cfg(test)]

@@ -1,7 +1,9 @@
-//! The tank's plane walls as mirrors (docs/formulation.md eq. 88): the image of a point across
-//! each wall within reach, and across two or three at once in a corner. A liquid at a 90 deg
-//! contact angle on a free-slip wall is symmetric about it, so the CSF's normals and curvature
-//! near a wall (eqs. 25, 26, 33) sum over the images of the liquid as well as the liquid itself.
+//! The tank's plane walls as mirrors (docs/formulation.md eqs. 88, 90): the image of a point
+//! across each wall within reach, and across two or three at once in a corner. A liquid at a
+//! 90 deg contact angle on a free-slip wall is symmetric about it, so the CSF's normals and
+//! curvature near a wall (eqs. 25, 26, 33) sum over the images of the liquid as well as the
+//! liquid itself; and the images can stand for the walls in continuity and momentum (eq. 90,
+//! after Colagrossi & Landrini 2003, JCP 191), so that the walls' pressure is the liquid's own.
 
 use nalgebra::SVector;
 
@@ -28,6 +30,15 @@ impl<const D: usize> Image<D> {
     pub fn reflect(&self, v: &SVector<f64, D>) -> SVector<f64, D> {
         v.component_mul(&self.flip)
     }
+}
+
+/// Eq. 90: an image's pressure, its particle's p continued along the body acceleration b over
+/// the `offset` from the particle to its image, so that a liquid at rest keeps its hydrostatic
+/// gradient across the wall (a mirrored pressure would have none there, and the liquid would
+/// sink through the floor).
+#[inline]
+pub fn continued_pressure<const D: usize>(p: f64, rho: f64, b: &SVector<f64, D>, offset: &SVector<f64, D>) -> f64 {
+    p + rho * b.dot(offset)
 }
 
 impl<const D: usize> Mirrors<D> {
