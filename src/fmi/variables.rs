@@ -521,7 +521,7 @@ pub static VARIABLES: &[Variable] = &[
         "physics.wall_images",
         40,
         NO_UNIT,
-        "the liquid's images across the tank's walls stand for the wall particles in continuity and momentum (formulation eq. 90), so that the walls' pressure does work only through the liquid's compression; false: the wall particles' extrapolated state (eqs. 48-49). For smooth flows, not impacts",
+        "the liquid's images across the tank's walls stand for the wall particles in continuity and momentum (formulation eq. 90), so that the walls' pressure does work only through the liquid's compression; false: the wall particles' extrapolated state (eqs. 48-49). For smooth sloshing (docs/validation.md 6e)",
         boolean!(scene.physics.wall_images),
     ),
     enumeration(

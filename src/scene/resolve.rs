@@ -187,9 +187,7 @@ impl Scene {
             lines.push(resolved.damping_report(self));
         }
         if self.physics.wall_images {
-            lines.push(
-                "walls: the liquid's images across them in continuity and momentum (eq. 90), for smooth flows".into(),
-            );
+            lines.push("walls: the liquid's images across them in continuity and momentum (eq. 90)".into());
         }
         lines.push(match resolved.settling {
             Some(s) => format!(

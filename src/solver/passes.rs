@@ -302,7 +302,27 @@ pub(super) fn drift<const D: usize>(config: &Config<D>, state: &mut State<D>, sc
         .zip(velocities.par_iter().zip(state.acceleration.par_iter()))
         .for_each(|(x, (u, a))| *x = nm.predict_position(x, u, a, dt));
     wrap_periodic(config, &mut p.position[..nf]);
+    fold_into_tank(config, state, &mut scratch.predicted_velocity);
     std::mem::swap(&mut state.diffusion, &mut state.diffusion_previous);
+}
+
+/// Eq. 90: with the walls as the liquid's images, a liquid particle past a wall takes its
+/// image's place, its position, velocities and acceleration reflected (`Mirrors::folded_in`).
+/// A particle's push from its own image vanishes as it reaches the wall, so at low pressure
+/// one can cross it.
+fn fold_into_tank<const D: usize>(config: &Config<D>, state: &mut State<D>, predicted: &mut [SVector<f64, D>]) {
+    if !config.wall_images {
+        return;
+    }
+    let (mirrors, p) = (config.mirrors(), &mut state.particles);
+    let nf = p.n_fluid;
+    let vectors = p.velocity[..nf].par_iter_mut().zip(state.acceleration.par_iter_mut()).zip(predicted.par_iter_mut());
+    p.position[..nf].par_iter_mut().zip(vectors).for_each(|(x, ((u, a), u_p))| {
+        if let Some(image) = mirrors.folded_in(x) {
+            *x = image.point;
+            (*u, *a, *u_p) = (image.reflect(u), image.reflect(a), image.reflect(u_p));
+        }
+    });
 }
 
 /// Eq. 18's velocity divergence of each liquid particle at the mid-step positions, with the
@@ -375,7 +395,7 @@ fn wrap_periodic<const D: usize>(config: &Config<D>, positions: &mut [SVector<f6
 }
 
 /// Corrects velocities and positions with the new accelerations (eqs. 37-38).
-pub(super) fn correct<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &Scratch<D>, dt: f64) {
+pub(super) fn correct<const D: usize>(config: &Config<D>, state: &mut State<D>, scratch: &mut Scratch<D>, dt: f64) {
     let nm = config.newmark;
     let nf = state.particles.n_fluid;
     let (positions, velocities) = (&mut state.particles.position[..nf], &mut state.particles.velocity);
@@ -390,6 +410,7 @@ pub(super) fn correct<const D: usize>(config: &Config<D>, state: &mut State<D>, 
             .zip(state.acceleration.par_iter())
             .for_each(|(x, a)| *x = nm.correct_position(x, a, dt));
         wrap_periodic(config, positions);
+        fold_into_tank(config, state, &mut scratch.predicted_velocity);
     }
 }
 
@@ -1041,8 +1062,8 @@ fn wall_pairs<const D: usize>(
 
 /// Eq. 90: eqs. 16-17, 50, 78-79 on liquid particle i from the images of the liquid across the
 /// walls, which stand for them. Image j' carries j's mass and density, its velocity and
-/// velocity gradient reflected, and its pressure continued along the body force, neither
-/// pressure below 0; the laminar term sees -u_j at a no-slip wall. What they give i the walls
+/// velocity gradient reflected, and its pressure continued along the body force; the laminar
+/// term sees -u_j at a no-slip wall. What they give i the walls
 /// take, at the image. No density diffusion: across the walls, as with wall particles, the
 /// liquid exchanges none.
 #[inline(always)]
@@ -1057,11 +1078,8 @@ fn image_pairs<const D: usize>(
 ) {
     let terms = *terms;
     let (neighbours, gradients) = (scratch.neighbours.as_slice(), scratch.divergence_free_gradients.as_slice());
-    let (x_i, mut me) = (p.position[i], neighbours[i]);
+    let (x_i, me) = (p.position[i], neighbours[i]);
     let (u_i, m_i, reference) = (me.velocity, me.mass, config.reference_point);
-    // The walls push and never pull: under tension a particle would follow its own image into
-    // the wall (the resonant default tank went unstable within 0.1 s).
-    me.p_over_rho2 = me.p_over_rho2.max(0.0);
     config.mirrors().for_each_image(&x_i, |image| {
         // the body acceleration at the wall, as eq. 49 takes it at a wall particle
         let body = frame.body_acceleration(&((x_i + image.point) * 0.5), &SVector::zeros());
@@ -1071,7 +1089,7 @@ fn image_pairs<const D: usize>(
             n.velocity = image.reflect(&n.velocity);
             let offset = x_i - x_ij - p.position[j];
             let pressure = mirror::continued_pressure(p.pressure[j], n.density, &body, &offset);
-            n.p_over_rho2 = pressure.max(0.0) * n.inv_density * n.inv_density;
+            n.p_over_rho2 = pressure * n.inv_density * n.inv_density;
             let u_ij = u_i - n.velocity;
             let approach = u_ij.dot(&x_ij);
             let approach_seen = if terms.reconstructed {

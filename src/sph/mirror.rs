@@ -42,6 +42,24 @@ pub fn continued_pressure<const D: usize>(p: f64, rho: f64, b: &SVector<f64, D>,
 }
 
 impl<const D: usize> Mirrors<D> {
+    /// A point past the walls folded back into the box across each wall it crossed, with the
+    /// flip of its vectors; None inside. Under eq. 90 a liquid particle past a wall is where its
+    /// image was: folding it swaps the two, and the mirrored liquid stays as it was.
+    pub fn folded_in(&self, x: &SVector<f64, D>) -> Option<Image<D>> {
+        let mut image = Image { point: *x, flip: SVector::repeat(1.0) };
+        for axis in (0..D).filter(|&axis| self.walled[axis]) {
+            if x[axis] < 0.0 {
+                image.point[axis] = -x[axis];
+            } else if x[axis] > self.extent[axis] {
+                image.point[axis] = 2.0 * self.extent[axis] - x[axis];
+            } else {
+                continue;
+            }
+            image.flip[axis] = -1.0;
+        }
+        (image.point != *x).then_some(image)
+    }
+
     /// Calls `visit` for each image of x within reach: every non-empty set of the walls nearer
     /// than `reach`, at most one per axis.
     pub fn for_each_image(&self, x: &SVector<f64, D>, mut visit: impl FnMut(Image<D>)) {
@@ -101,5 +119,17 @@ mod tests {
             corner,
             vec![SVector::from([-0.25, 0.5]), SVector::from([0.25, -0.5]), SVector::from([-0.25, -0.5])]
         );
+    }
+
+    #[test]
+    fn a_point_past_a_wall_or_a_corner_folds_back_across_each_wall_it_crossed() {
+        let mirrors = Mirrors { extent: SVector::from([10.0, 5.0]), walled: [true, true], reach: 2.0 };
+        assert!(mirrors.folded_in(&SVector::from([9.5, 0.0])).is_none());
+        let past = mirrors.folded_in(&SVector::from([10.25, 2.0])).unwrap();
+        assert_eq!((past.point, past.flip), (SVector::from([9.75, 2.0]), SVector::from([-1.0, 1.0])));
+        let corner = mirrors.folded_in(&SVector::from([-0.5, 5.5])).unwrap();
+        assert_eq!((corner.point, corner.flip), (SVector::from([0.5, 4.5]), SVector::from([-1.0, -1.0])));
+        let periodic = Mirrors { walled: [false, true], ..mirrors };
+        assert!(periodic.folded_in(&SVector::from([-0.5, 1.0])).is_none());
     }
 }
