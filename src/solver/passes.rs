@@ -975,6 +975,11 @@ fn fluid_rates<const D: usize>(
     let mut rates = Rates { acceleration: pairs.acceleration, diffusion: pairs.diffusion, ..Rates::default() };
     if config.wall_images {
         image_pairs(config, terms, frame, p, scratch, i, &mut rates);
+        if terms.laminar_walls {
+            // eq. 90 at a no-slip wall: the laminar term alone from the wall particles (eq. 48)
+            let laminar = PairTerms { pressure: false, artificial: false, pairwise: None, ..*terms };
+            wall_pairs(&laminar, p, scratch, slot, reference, &mut rates);
+        }
     } else {
         wall_pairs(terms, p, scratch, slot, reference, &mut rates);
     }
@@ -1060,11 +1065,11 @@ fn wall_pairs<const D: usize>(
     );
 }
 
-/// Eq. 90: eqs. 16-17, 50, 78-79 on liquid particle i from the images of the liquid across the
+/// Eq. 90: eqs. 16-17 and 78 on liquid particle i from the images of the liquid across the
 /// walls, which stand for them. Image j' carries j's mass and density, its velocity and
-/// velocity gradient reflected, and its pressure continued along the body force; the laminar
-/// term sees -u_j at a no-slip wall. What they give i the walls
-/// take, at the image. No density diffusion: across the walls, as with wall particles, the
+/// velocity gradient reflected, and its pressure continued along the body force. What they give
+/// i the walls take, at the image. No laminar term (a no-slip wall's stays the wall particles',
+/// `fluid_rates`) and no density diffusion: across the walls, as with wall particles, the
 /// liquid exchanges none.
 #[inline(always)]
 fn image_pairs<const D: usize>(
@@ -1102,11 +1107,8 @@ fn image_pairs<const D: usize>(
             } else {
                 approach
             };
-            // no-slip: the image moves against its particle (-u_j); free-slip walls, as wall
-            // particles, have no laminar pairs
-            let u_ij_laminar = u_i + neighbours[j].velocity;
-            let s = terms.shared(r, &me, &n, u_ij_laminar.dot(&x_ij), approach_seen);
-            let side = terms.side(&s, &x_ij, &u_i, &u_ij_laminar, n.mass, terms.laminar_walls);
+            let s = terms.shared(r, &me, &n, approach, approach_seen);
+            let side = terms.side(&s, &x_ij, &u_i, &u_ij, n.mass, false);
             rates.add_from_wall(&side, &side.acceleration, &(x_i - x_ij), &reference, m_i);
         })
     });
