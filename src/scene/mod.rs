@@ -266,7 +266,7 @@ pub struct Physics {
     /// The liquid's images across the tank's plane walls take the wall particles' place in
     /// continuity and momentum (eq. 90), so that the walls' pressure does work only through the
     /// liquid's own compression; off (the default), the wall particles' extrapolated state
-    /// (eqs. 48-49). Not a default yet: five CI checks miss their bars with it
+    /// (eqs. 48-49). Not a default yet: six CI checks miss their bars with it
     /// (docs/validation.md 6e).
     pub wall_images: bool,
     pub body_force: bool,
