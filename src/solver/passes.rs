@@ -1092,8 +1092,8 @@ fn image_pairs<const D: usize>(
             let x_ij = image.reflect(&x);
             let mut n = neighbours[j];
             n.velocity = image.reflect(&n.velocity);
-            let offset = x_i - x_ij - p.position[j];
-            let pressure = mirror::continued_pressure(p.pressure[j], n.density, &body, &offset);
+            let at = x_i - x_ij;
+            let pressure = mirror::continued_pressure(p.pressure[j], n.density, &body, &(at - p.position[j]));
             n.p_over_rho2 = pressure * n.inv_density * n.inv_density;
             let u_ij = u_i - n.velocity;
             let approach = u_ij.dot(&x_ij);
@@ -1109,7 +1109,7 @@ fn image_pairs<const D: usize>(
             };
             let s = terms.shared(r, &me, &n, approach, approach_seen);
             let side = terms.side(&s, &x_ij, &u_i, &u_ij, n.mass, false);
-            rates.add_from_wall(&side, &side.acceleration, &(x_i - x_ij), &reference, m_i);
+            rates.add_from_wall(&side, &side.acceleration, &at, &reference, m_i);
         })
     });
 }
