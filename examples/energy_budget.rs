@@ -9,6 +9,7 @@
 //!     cargo run --release --example energy_budget -- --along 25 --artificial-viscosity reconstructed --laminar-operator monaghan-cleary --surface-tension none [--delta 0.03]
 //!     cargo run --release --example energy_budget -- --along 40 --only 1,3 --density-diffusion hydrostatic
 //!     cargo run --release --example energy_budget -- --along 40 --wall-images
+//!     cargo run --release --example energy_budget -- --along 40 --only 2 --wall-images --delta 0 --cfl 0.25 --windows 2
 //!
 //! The damping ratio of a term is zeta = -W / (2 omega_1 int E_s dt), since a mode that decays as
 //! exp(-zeta omega t) loses 2 zeta omega E_s per unit time, with the mode's energy
@@ -69,6 +70,10 @@ struct Options {
     /// Run only the cases numbered so, counted from 1 in the table's order (every case when absent).
     #[arg(long, value_delimiter = ',')]
     only: Vec<usize>,
+    /// Also fit the damping ratio over consecutive windows of this many periods, in a second
+    /// table: whether the decay is one exponential.
+    #[arg(long)]
+    windows: Option<f64>,
 }
 
 #[derive(Clone, Copy, PartialEq, clap::ValueEnum)]
@@ -190,6 +195,7 @@ fn main() {
         "| case | dx | zeta fitted | zeta of the dissipation | artificial viscosity | laminar viscosity | density diffusion | pressure + compression | wall model | side walls | surface tension | residual | steps |"
     );
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    let mut by_window = Vec::new();
     for (number, case) in cases(&options).into_iter().enumerate() {
         if !options.only.is_empty() && !options.only.contains(&(number + 1)) {
             continue;
@@ -210,6 +216,9 @@ fn main() {
         let (t, x): (Vec<f64>, Vec<f64>) = rows.iter().map(|(d, x)| (d.time, *x)).unzip();
         let fitted = analysis::damped_frequency(&t, &x).map_or(f64::NAN, |(_, z)| z);
         let omega = first_mode(scene);
+        if let Some(periods) = options.windows {
+            by_window.push((case.name.clone(), windowed_damping(&t, &x, periods * 2.0 * std::f64::consts::PI / omega)));
+        }
         let end = scene.output.end_time;
         let integral = initial * (1.0 - (-2.0 * fitted * omega * end).exp()) / (2.0 * fitted * omega);
         let zeta = |work: f64| -work / (2.0 * omega * integral);
@@ -234,5 +243,34 @@ fn main() {
             percent(zeta(last.budget_residual)),
             last.steps
         );
+    }
+    if let Some(periods) = options.windows {
+        print_windows(periods, &by_window);
+    }
+}
+
+/// The damping ratio fitted over each whole window of `window` seconds from t = 0.
+fn windowed_damping(t: &[f64], x: &[f64], window: f64) -> Vec<f64> {
+    let end = t.last().copied().unwrap_or(0.0);
+    let count = ((end + 1e-9 * window) / window).floor() as usize;
+    (0..count)
+        .map(|k| {
+            let (from, to) = (k as f64 * window, (k + 1) as f64 * window * (1.0 + 1e-9));
+            let (t, x): (Vec<f64>, Vec<f64>) =
+                t.iter().zip(x).filter(|(ti, _)| (from..=to).contains(*ti)).map(|(a, b)| (*a, *b)).unzip();
+            analysis::damped_frequency(&t, &x).map_or(f64::NAN, |(_, z)| z)
+        })
+        .collect()
+}
+
+fn print_windows(periods: f64, by_window: &[(String, Vec<f64>)]) {
+    let count = by_window.iter().map(|(_, z)| z.len()).max().unwrap_or(0);
+    let heads: String =
+        (0..count).map(|k| format!(" periods {}-{} |", k as f64 * periods, (k + 1) as f64 * periods)).collect();
+    println!("\n| case (zeta fitted per window) |{heads}");
+    println!("| --- |{}", " --- |".repeat(count));
+    for (name, zetas) in by_window {
+        let cells: String = zetas.iter().map(|z| format!(" {:.3} % |", 100.0 * z)).collect();
+        println!("| {name} |{cells}");
     }
 }

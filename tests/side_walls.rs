@@ -33,7 +33,7 @@ fn side_walls_add_the_damping_of_their_stokes_layers() {
         100.0 * expected,
         100.0 * shift
     );
-    // Measured +1.761 % against 1.785 %, omega_1 -1.86 %.
+    // Measured +1.858 % against 1.785 %, omega_1 -1.77 % (2026-12-24).
     assert!((added / expected - 1.0).abs() < 0.15, "added damping ratio {added} against {expected}");
     // The added mass lowers omega_1 by k / (2 omega_1) = zeta_walls (linear theory).
     assert!((shift / -expected - 1.0).abs() < 0.15, "frequency change {shift} against {}", -expected);
@@ -61,7 +61,7 @@ fn the_wall_model_adds_the_damping_of_the_bottom_and_end_walls() {
         100.0 * added,
         100.0 * expected
     );
-    // Measured +0.778 % against 0.790 %.
+    // Measured +0.897 % against 0.885 % (2026-12-24).
     assert!((added / expected - 1.0).abs() < 0.15, "added damping ratio {added} against {expected}");
 }
 
@@ -74,6 +74,6 @@ fn a_2d_slice_with_side_walls_damps_as_the_3d_tank() {
     assert!(slice.resolve().side_walls.is_some() && tank.resolve().wall_model);
     let ((_, zeta_2d), (_, zeta_3d)) = (decay::<2>(&slice), decay::<3>(&tank));
     eprintln!("damping ratio: 2D slice with side walls {:.3} %, 3D tank {:.3} %", 100.0 * zeta_2d, 100.0 * zeta_3d);
-    // Measured 6.03 % and 5.57 % (at L/20 over three periods 5.17 % and 5.20 %).
+    // Measured 5.59 % and 5.83 % (2026-12-24).
     assert!((zeta_2d / zeta_3d - 1.0).abs() < 0.15, "2D {zeta_2d} against 3D {zeta_3d}");
 }
