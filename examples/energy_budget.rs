@@ -10,6 +10,7 @@
 //!     cargo run --release --example energy_budget -- --along 40 --only 1,3 --density-diffusion hydrostatic
 //!     cargo run --release --example energy_budget -- --along 40 --wall-images
 //!     cargo run --release --example energy_budget -- --along 40 --only 2 --wall-images --delta 0 --cfl 0.25 --windows 2
+//!     cargo run --release --example energy_budget -- --along 40 --wall-images --renormalised-continuity
 //!
 //! The damping ratio of a term is zeta = -W / (2 omega_1 int E_s dt), since a mode that decays as
 //! exp(-zeta omega t) loses 2 zeta omega E_s per unit time, with the mode's energy
@@ -22,7 +23,8 @@ use clap::Parser;
 use slosh::cosim::analysis;
 use slosh::run::diagnostics::Observer;
 use slosh::scene::{
-    ArtificialViscosity, DensityDiffusion, LaminarOperator, Motion, Scene, SurfaceTensionModel, Switch, WallSlip,
+    ArtificialViscosity, Continuity, DensityDiffusion, LaminarOperator, Motion, Scene, SurfaceTensionModel, Switch,
+    WallSlip,
 };
 use slosh::studies::scenes::{example_scene, viscous_standing_wave};
 use slosh::studies::stability;
@@ -67,6 +69,9 @@ struct Options {
     /// The liquid's images stand for the walls in continuity and momentum (eq. 90) in every case.
     #[arg(long)]
     wall_images: bool,
+    /// The continuity's velocity divergence renormalised (eq. 91) in every case.
+    #[arg(long)]
+    renormalised_continuity: bool,
     /// Run only the cases numbered so, counted from 1 in the table's order (every case when absent).
     #[arg(long, value_delimiter = ',')]
     only: Vec<usize>,
@@ -120,6 +125,9 @@ fn with_numerics(s: &mut Scene, options: &Options) {
         s.numerics.h_over_dx = h_over_dx;
     }
     s.physics.wall_images = options.wall_images;
+    if options.renormalised_continuity {
+        s.numerics.continuity = Continuity::Renormalised;
+    }
     s.numerics.artificial_viscosity = match options.artificial_viscosity {
         Form::Monaghan => ArtificialViscosity::Monaghan,
         Form::Reconstructed => ArtificialViscosity::Reconstructed,

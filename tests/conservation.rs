@@ -3,7 +3,7 @@
 //! that do not depend on the thread count.
 
 use slosh::run::simulation::Simulation;
-use slosh::scene::{Motion, Scene, Switch};
+use slosh::scene::{Continuity, Motion, Scene, Switch};
 use slosh::solver::Solver;
 use slosh::solver::frame::{to_solver, to_world};
 use slosh::studies::scenes::example_scene;
@@ -146,7 +146,11 @@ fn one_and_two_threads_give_identical_time_series() {
     let mut scene = tank();
     scene.motion = Motion::Harmonic { amplitude: 0.01, frequency: 2.0, direction: [1.0, 0.0, 0.0], ramp_time: 0.1 };
     scene.output.end_time = 0.3;
-    let run = |threads: usize| {
+    // the walls as images (eq. 90) and the renormalised continuity (eq. 91) sum their own pairs
+    let mut renormalised = scene.clone();
+    renormalised.physics.wall_images = true;
+    renormalised.numerics.continuity = Continuity::Renormalised;
+    let run = |scene: &Scene, threads: usize| {
         let mut s = scene.clone();
         s.numerics.threads = threads;
         slosh::run::standalone::run(
@@ -155,5 +159,7 @@ fn one_and_two_threads_give_identical_time_series() {
         )
         .unwrap()
     };
-    assert_eq!(run(1), run(2));
+    for scene in [scene, renormalised] {
+        assert_eq!(run(&scene, 1), run(&scene, 2));
+    }
 }

@@ -2,7 +2,8 @@
 //! omega_1^2 = g k tanh(k h); forced surge below resonance against linear potential theory
 //! (shared/reference/analytic.md); the viscous standing wave against Lamb's decay rate 2 nu k^2.
 
-use slosh::scene::{ArtificialViscosity, LaminarOperator};
+use slosh::scene::{ArtificialViscosity, Continuity, LaminarOperator, WallSlip};
+use slosh::studies::reference;
 use slosh::studies::scenes::{example_scene, viscous_standing_wave};
 use slosh::studies::validation::{forced_surge, free_decay};
 
@@ -76,4 +77,27 @@ fn viscous_standing_wave_decays_at_lambs_rate() {
         100.0 * (measured / zeta - 1.0)
     );
     assert!((measured / zeta - 1.0).abs() < 0.10);
+}
+
+/// Issue 13, validation 1: the metre tank of water, free-slip, L/40, decays over 10 periods at
+/// most at 0.1 % of critical, where its bulk gives 2 nu k^2 / omega = 0.004 % (Lamb, above).
+/// With the walls as the liquid's images (eq. 90) and the continuity's divergence renormalised
+/// (eq. 91), which makes no sound of the smooth mode (docs/validation.md 6f); a decay that grows
+/// would read below 0.
+#[test]
+fn with_images_and_the_renormalised_continuity_the_metre_tank_meets_validation_1() {
+    let mut scene = example_scene("free_decay");
+    scene.physics.wall_slip = WallSlip::FreeSlip;
+    scene.physics.wall_images = true;
+    scene.numerics.continuity = Continuity::Renormalised;
+    let (length, depth) = (scene.tank.length, scene.fill.height);
+    let omega = reference::sloshing_frequency(1, length, depth, 9.81, 0.0);
+    scene.output.end_time = 10.0 * 2.0 * std::f64::consts::PI / omega;
+    scene.output.interval = scene.output.end_time / 400.0;
+    let (_, _, zeta) = free_decay::<2>(&scene).unwrap();
+    let k = std::f64::consts::PI / length;
+    let bulk = 2.0 * scene.fluid.viscosity * k * k / omega;
+    eprintln!("metre tank, L/40, 10 periods: damping ratio {:.4} % (the bulk's {:.4} %)", 100.0 * zeta, 100.0 * bulk);
+    // Measured 0.083 % (0.238 % with eq. 18, 0.276 % with the wall particles too).
+    assert!(zeta > 0.0 && zeta <= 1e-3, "damping ratio {zeta}");
 }

@@ -3,7 +3,9 @@
 
 use crate::run::diagnostics::Diagnostics;
 use crate::scene::bounds;
-use crate::scene::{ArtificialViscosity, LaminarOperator, Motion, Resolution, Scene, SurfaceTensionModel, Switch};
+use crate::scene::{
+    ArtificialViscosity, Continuity, LaminarOperator, Motion, Resolution, Scene, SurfaceTensionModel, Switch,
+};
 
 /// Everything a variable can be bound to: the scene (parameters), the VTK folder, the inputs
 /// and the outputs of the last communication point.
@@ -353,6 +355,13 @@ pub static VARIABLES: &[Variable] = &[
         2,
         "how the laminar term discretises nu lap u: 0 Morris et al. (formulation eq. 50; half the dissipation of an irrotational flow), 1 Monaghan & Cleary (eq. 79)",
         choice!([LaminarOperator::Morris, LaminarOperator::MonaghanCleary], scene.numerics.laminar_operator),
+    ),
+    enumeration(
+        "numerics.continuity",
+        41,
+        2,
+        "how the continuity equation takes the velocity divergence: 0 as formulation eq. 18, 1 renormalised (eq. 91), exact for a linear flow on any particle arrangement, so that a smooth sloshing mode makes no sound of its own (with physics.wall_images; docs/validation.md 6f)",
+        choice!([Continuity::Standard, Continuity::Renormalised], scene.numerics.continuity),
     ),
     parameter(
         "numerics.threads",

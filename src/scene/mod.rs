@@ -11,7 +11,7 @@ pub mod resolve;
 pub mod validate;
 
 pub use crate::sph::boundary::WallSlip;
-pub use crate::sph::continuity::DensityDiffusion;
+pub use crate::sph::continuity::{Continuity, DensityDiffusion};
 pub use crate::sph::viscosity::{ArtificialViscosity, LaminarOperator};
 use nalgebra::Vector3;
 pub use resolution::Resolution;
@@ -126,6 +126,8 @@ pub struct Numerics {
     pub newmark_beta: f64,
     pub delta: f64,
     pub density_diffusion: DensityDiffusion,
+    /// How the continuity equation takes the velocity divergence: eq. 18 or, renormalised, eq. 91.
+    pub continuity: Continuity,
     /// Monaghan artificial viscosity alpha (eq. 17).
     pub alpha: f64,
     /// What the artificial viscosity damps: the whole approach (eq. 17) or the approach less
@@ -421,6 +423,7 @@ impl Default for Numerics {
             newmark_beta: 0.0,
             delta: 0.1,
             density_diffusion: DensityDiffusion::Renormalised,
+            continuity: Continuity::Standard,
             alpha: 0.01,
             // eq. 78: a smooth flow's strain goes undamped (docs/validation.md 6d)
             artificial_viscosity: ArtificialViscosity::Reconstructed,

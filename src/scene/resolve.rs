@@ -2,7 +2,7 @@
 //! concrete values, in the order each needs the last.
 
 use super::dimensionless::{self, Groups, Scales};
-use super::{ArtificialViscosity, Scene, SurfaceTensionModel, WallSlip};
+use super::{ArtificialViscosity, Continuity, Scene, SurfaceTensionModel, WallSlip};
 use crate::sph::kernel;
 use crate::sph::pairwise_force::Pairwise;
 use crate::sph::stokes_layer::StokesLayer;
@@ -188,6 +188,9 @@ impl Scene {
         }
         if self.physics.wall_images {
             lines.push("walls: the liquid's images across them in continuity and momentum (eq. 90)".into());
+        }
+        if self.numerics.continuity == Continuity::Renormalised {
+            lines.push("continuity: the velocity divergence renormalised (eq. 91)".into());
         }
         lines.push(match resolved.settling {
             Some(s) => format!(

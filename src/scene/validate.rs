@@ -4,7 +4,7 @@
 
 use super::bounds;
 use super::resolve::Resolved;
-use super::{Axis, Motion, Scene, SceneError, Switch};
+use super::{Axis, Continuity, Motion, Scene, SceneError, Switch};
 use nalgebra::Vector3;
 
 /// Upper bound of the solver's memory per particle, used to refuse scenes that cannot fit.
@@ -72,6 +72,13 @@ impl Scene {
                 "physics.wall_images",
                 "true",
                 "needs the tank's walls and no pairwise force, whose walls pull the liquid as particles",
+            ));
+        }
+        if self.numerics.continuity == Continuity::Renormalised && self.tank.walls && !self.physics.wall_images {
+            return Err(invalid(
+                "numerics.continuity",
+                "\"renormalised\"",
+                "needs the walls as the liquid's images (physics.wall_images): beside wall particles the walls' pressure, which no energy matches, feeds the sloshing mode (docs/validation.md 6f)",
             ));
         }
         if self.numerics.settle == Switch::On && !self.can_settle() {
@@ -341,5 +348,15 @@ mod tests {
         scene.surface_tension.model = SurfaceTensionModel::Pairwise;
         let error = scene.validate().unwrap_err().to_string();
         assert!(error.contains("physics.wall_images"), "{error}");
+    }
+
+    #[test]
+    fn the_renormalised_continuity_asks_for_the_walls_as_images() {
+        let mut scene = Scene::default();
+        scene.numerics.continuity = Continuity::Renormalised;
+        let error = scene.validate().unwrap_err().to_string();
+        assert!(error.contains("numerics.continuity"), "{error}");
+        scene.physics.wall_images = true;
+        assert!(scene.validate().is_ok());
     }
 }

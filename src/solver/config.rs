@@ -1,7 +1,9 @@
 //! The constants of a run, derived once from the scene and its resolved values.
 
 use crate::scene::motion::Gravity;
-use crate::scene::{ArtificialViscosity, DensityDiffusion, LaminarOperator, Scene, SurfaceTensionModel, WallSlip};
+use crate::scene::{
+    ArtificialViscosity, Continuity, DensityDiffusion, LaminarOperator, Scene, SurfaceTensionModel, WallSlip,
+};
 use crate::solver::frame::{Hold, TankFrame, TankKinematics, to_solver, to_world};
 use crate::solver::geometry;
 use crate::solver::instructions::Instructions;
@@ -57,6 +59,8 @@ pub struct Config<const D: usize> {
     /// Whether the liquid's images stand for the wall particles in continuity and momentum
     /// (eq. 90; `mirrors`).
     pub wall_images: bool,
+    /// Eq. 91: the continuity's velocity divergence renormalised.
+    pub renormalised_continuity: bool,
     pub periodic_x: Option<f64>,
     /// The CSF models (eqs. 25-36, 40); None when off.
     pub csf: Option<Csf>,
@@ -114,6 +118,7 @@ impl<const D: usize> Config<D> {
             tank_extent: geometry::tank_extent(scene),
             walls: scene.tank.walls,
             wall_images: scene.physics.wall_images,
+            renormalised_continuity: n.continuity == Continuity::Renormalised,
             periodic_x: scene.tank.periodic_x.then_some(scene.tank.length),
             csf: csf(scene, resolved.surface_tension),
             pairwise: resolved.pairwise,

@@ -167,6 +167,7 @@ pub(super) struct Scratch<const D: usize> {
     /// `TOTALS_CHUNK` liquid particles.
     pub(super) drift_energy: Vec<[f64; 2]>,
     /// The renormalisation's sums in the grid's slot order, without the CSF; empty otherwise.
+    /// Eq. 91 sums the mid-step's in them too, which the evaluation then overwrites.
     renormalisation_sums: Vec<renormalisation::Sums<D>>,
     /// The same with the liquid part of the CSF's colour gradient, with the CSF; empty
     /// otherwise.
@@ -198,7 +199,7 @@ impl<const D: usize> Scratch<D> {
             continuity_rate: vec![0.0; nf],
             continuity_by_slot: vec![0.0; nf],
             drift_energy: Vec::with_capacity(nf.div_ceil(TOTALS_CHUNK)),
-            renormalisation_sums: if config.renormalises() && config.csf.is_none() {
+            renormalisation_sums: if (config.renormalises() || config.renormalised_continuity) && config.csf.is_none() {
                 vec![renormalisation::Sums::default(); nf]
             } else {
                 Vec::new()
@@ -328,8 +329,20 @@ fn fold_into_tank<const D: usize>(config: &Config<D>, state: &mut State<D>, pred
 /// Eq. 18's velocity divergence of each liquid particle at the mid-step positions, with the
 /// predicted velocities: each liquid pair once, given to both (its term is symmetric), then
 /// each particle's walls, at rest in the tank frame, or the liquid's images across them
-/// (eq. 90).
+/// (eq. 90). Eq. 91 when the scene renormalises it.
 fn continuity_at_midstep<const D: usize>(config: &Config<D>, p: &Particles<D>, scratch: &mut Scratch<D>) {
+    if config.renormalised_continuity {
+        if config.csf.is_some() {
+            let mut by_slot = std::mem::take(&mut scratch.renormalisation_csf_sums);
+            renormalised_continuity(config, p, scratch, &mut by_slot);
+            scratch.renormalisation_csf_sums = by_slot;
+        } else {
+            let mut by_slot = std::mem::take(&mut scratch.renormalisation_sums);
+            renormalised_continuity(config, p, scratch, &mut by_slot);
+            scratch.renormalisation_sums = by_slot;
+        }
+        return;
+    }
     let (kernel, grid, u_p, instructions) =
         (config.kernel, &scratch.grid, scratch.predicted_velocity.as_slice(), &config.instructions);
     let mass = p.mass.as_slice();
@@ -348,36 +361,98 @@ fn continuity_at_midstep<const D: usize>(config: &Config<D>, p: &Particles<D>, s
         },
         |_, _| (),
     );
-    let (mirrors, positions) = (config.mirrors(), p.position.as_slice());
     by_slot.par_iter_mut().enumerate().for_each(|(slot, rate)| {
-        let i = grid.fluid_particle(slot);
-        let u_i = u_p[i];
+        let u_i = u_p[grid.fluid_particle(slot)];
         instructions.run(
             #[inline(always)]
             || {
-                if config.wall_images {
-                    // eq. 90: each image's u_ij' . grad W(x_ij'), both reflected; i's own images too
-                    mirrors.for_each_image(&positions[i], |image| {
-                        grid.for_each_fluid_neighbour(positions, &image.point, |j, x, r| {
-                            let u_ij = u_i - image.reflect(&u_p[j]);
-                            *rate +=
-                                continuity::velocity_divergence(mass[j], &u_ij, &kernel.gradient(&image.reflect(&x), r))
-                        })
-                    })
-                } else {
-                    grid.for_each_wall_neighbour(
-                        grid.fluid_position(slot),
-                        #[inline(always)]
-                        |w, x_iw, r| {
-                            *rate += continuity::velocity_divergence(mass[w], &u_i, &kernel.gradient(&x_iw, r))
-                        },
-                    )
-                }
+                for_each_wall_side(config, grid, p, u_p, slot, |k, x_ik, r, u_k| {
+                    *rate += continuity::velocity_divergence(mass[k], &(u_i - u_k), &kernel.gradient(&x_ik, r))
+                })
             },
         )
     });
     let continuity_rate = &mut scratch.continuity_rate;
     grid.fluid_slots_to_particles(by_slot, |i, rate| continuity_rate[i] = *rate);
+}
+
+/// Calls `visit(k, x_ik, r, u_k)` for what stands beyond the walls of the liquid particle in
+/// `slot` at the mid-step: the liquid's images across them (eq. 90; k the particle imaged, its
+/// offset and velocity reflected, i's own images too), or the wall particles, at rest in the
+/// tank frame.
+#[inline(always)]
+fn for_each_wall_side<const D: usize>(
+    config: &Config<D>,
+    grid: &CellGrid<D>,
+    p: &Particles<D>,
+    u_p: &[SVector<f64, D>],
+    slot: usize,
+    mut visit: impl FnMut(usize, SVector<f64, D>, f64, SVector<f64, D>),
+) {
+    let positions = p.position.as_slice();
+    if config.wall_images {
+        config.mirrors().for_each_image(&positions[grid.fluid_particle(slot)], |image| {
+            grid.for_each_fluid_neighbour(positions, &image.point, |j, x, r| {
+                visit(j, image.reflect(&x), r, image.reflect(&u_p[j]))
+            })
+        })
+    } else {
+        grid.for_each_wall_neighbour(
+            grid.fluid_position(slot),
+            #[inline(always)]
+            |w, x_iw, r| visit(w, x_iw, r, SVector::zeros()),
+        )
+    }
+}
+
+/// Eq. 91 at the mid-step positions, with the predicted velocities: B_i and the velocity
+/// gradient's sum of each liquid particle, each liquid pair once (both sums change sign with
+/// x_ij and u_ji together, so each side takes them with the other's volume), then its walls, at
+/// rest in the tank frame, or the liquid's images across them (eq. 90); summed in `by_slot`, the
+/// renormalisation's buffer, which the evaluation refills.
+fn renormalised_continuity<const D: usize, T: LiquidSums<D>>(
+    config: &Config<D>,
+    p: &Particles<D>,
+    scratch: &mut Scratch<D>,
+    by_slot: &mut [T],
+) {
+    let (kernel, grid, u_p, instructions) =
+        (config.kernel, &scratch.grid, scratch.predicted_velocity.as_slice(), &config.instructions);
+    let (mass, density) = (p.mass.as_slice(), p.density.as_slice());
+    let add =
+        |sums: &mut renormalisation::Sums<D>, x_ij: &SVector<f64, D>, r: f64, v_j: f64, u_ji: &SVector<f64, D>| {
+            let f = kernel.gradient_factor(r);
+            sums.add_shape(x_ij, f, v_j);
+            sums.add_velocity(x_ij, f, v_j, u_ji);
+        };
+    by_slot.fill(T::default());
+    grid.for_each_fluid_pair(
+        instructions,
+        by_slot,
+        #[inline(always)]
+        |i, j, x_ij, r, a_i: &mut T, a_j: &mut T, _: &mut ()| {
+            let (v_i, v_j, u_ji) = (mass[i] / density[i], mass[j] / density[j], u_p[j] - u_p[i]);
+            add(a_i.renormalisation_mut(), x_ij, r, v_j, &u_ji);
+            add(a_j.renormalisation_mut(), &-x_ij, r, v_i, &-u_ji);
+        },
+        |_, _| (),
+    );
+    let rates = by_slot.par_iter_mut().zip(scratch.continuity_by_slot.par_iter_mut());
+    rates.enumerate().for_each(|(slot, (sums, rate))| {
+        let i = grid.fluid_particle(slot);
+        let (u_i, sums) = (u_p[i], sums.renormalisation_mut());
+        instructions.run(
+            #[inline(always)]
+            || {
+                for_each_wall_side(config, grid, p, u_p, slot, |k, x_ik, r, u_k| {
+                    add(sums, &x_ik, r, mass[k] / density[k], &(u_k - u_i))
+                })
+            },
+        );
+        *rate = continuity::renormalised_rate(density[i], sums);
+    });
+    let continuity_rate = &mut scratch.continuity_rate;
+    grid.fluid_slots_to_particles(&scratch.continuity_by_slot, |i, rate| continuity_rate[i] = *rate);
 }
 
 /// The internal energy m e(rho) that a density change by continuity and by diffusion puts in,

@@ -30,8 +30,14 @@ impl<const D: usize> Sums<D> {
     /// Adds neighbour j: grad W = F x_ij, so x_ij (x) grad W = F x_ij x_ij^T.
     #[inline]
     pub fn add(&mut self, x_ij: &SVector<f64, D>, gradient_factor: f64, v_j: f64, rho_i: f64, rho_j: f64) {
-        self.b -= (x_ij * x_ij.transpose()) * (gradient_factor * v_j);
+        self.add_shape(x_ij, gradient_factor, v_j);
         self.density_gradient += x_ij * (gradient_factor * (rho_j - rho_i) * v_j);
+    }
+
+    /// Adds neighbour j to B_i alone.
+    #[inline]
+    pub fn add_shape(&mut self, x_ij: &SVector<f64, D>, gradient_factor: f64, v_j: f64) {
+        self.b -= (x_ij * x_ij.transpose()) * (gradient_factor * v_j);
     }
 
     /// Adds neighbour j's velocity u_j - u_i = `u_ji` to the velocity gradient's sum.
