@@ -13,8 +13,9 @@ use serde::{Deserialize, Serialize};
 #[serde(rename_all = "kebab-case")]
 pub enum Continuity {
     /// Eq. 18: sum_j m_j u_ij . grad_i W_ij, the energy dual of eq. 15's pressure term. A linear
-    /// velocity field gives its divergence only where B_i = I, so a smooth flow through a
-    /// disordered lattice compresses the particles at random and makes sound.
+    /// velocity field gives its divergence only where B_i = I, so a smooth flow compresses the
+    /// particles where the support is cut (under the free surface) or disordered, and makes
+    /// sound.
     Standard,
     /// Eq. 91: -rho_i tr(grad u)_i with the renormalised velocity gradient of eq. 21 (Bonet &
     /// Lok 1999's corrected gradient), exact for any linear velocity field on any arrangement.
