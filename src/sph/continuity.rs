@@ -4,8 +4,8 @@
 //! Convention throughout: x_ij = x_i - x_j, u_ij = u_i - u_j, grad W = grad_i W_ij = F(r) x_ij.
 
 use crate::sph::eos::Tait;
-use crate::sph::renormalisation;
-use nalgebra::SVector;
+use crate::sph::{linalg, renormalisation};
+use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 /// How eq. 18 takes the velocity divergence.
@@ -43,11 +43,20 @@ pub fn velocity_divergence<const D: usize>(m_j: f64, u_ij: &SVector<f64, D>, gra
     m_j * u_ij.dot(grad_w)
 }
 
+/// Below this smallest eigenvalue of B_i eq. 91 takes L_i = I: a particle that has left the
+/// liquid, or nearly, whose inverse B_i would magnify its few neighbours' noise. (Marrone et al.
+/// 2010 put the free surface's particles below 0.75 and the isolated ones below 0.2; at 0.2 and
+/// 0.3 the default tank at resonance, 1 mm at 10.05 Hz, was refused sooner than with eq. 18,
+/// docs/validation.md 6f. The free decays there have no particle below 0.4.)
+pub const SPARSE_SUPPORT: f64 = 0.4;
+
 /// Eq. 91: d rho_i / dt = -rho_i tr(grad u)_i, the velocity gradient renormalised from `sums`
 /// (`Sums::add_shape` and `add_velocity` over i's neighbours, the walls' at rest), or the raw
-/// one where B_i is singular (L_i = I, as eq. 21).
+/// one (L_i = I) where the support is sparse (`SPARSE_SUPPORT`) or B_i singular (as eq. 21).
 pub fn renormalised_rate<const D: usize>(rho_i: f64, sums: &renormalisation::Sums<D>) -> f64 {
-    -rho_i * renormalisation::velocity_gradient(sums, &renormalisation::matrix(sums)).trace()
+    let sparse = linalg::min_eigenvalue_symmetric(&sums.b) < SPARSE_SUPPORT;
+    let l = if sparse { SMatrix::identity() } else { renormalisation::matrix(sums) };
+    -rho_i * renormalisation::velocity_gradient(sums, &l).trace()
 }
 
 /// psi_ij = (rho_j - rho_i) - 1/2 (<grad rho>_i^L + <grad rho>_j^L) . x_ji (eq. 20); the plain
