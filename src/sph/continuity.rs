@@ -47,7 +47,8 @@ pub fn velocity_divergence<const D: usize>(m_j: f64, u_ij: &SVector<f64, D>, gra
 /// liquid, or nearly, whose inverse B_i would magnify its few neighbours' noise. (Marrone et al.
 /// 2010 put the free surface's particles below 0.75 and the isolated ones below 0.2; at 0.2 and
 /// 0.3 the default tank at resonance, 1 mm at 10.05 Hz, was refused sooner than with eq. 18,
-/// docs/validation.md 6f. The free decays there have no particle below 0.4.)
+/// docs/validation.md 6f. The free decays there read the same with the cut, but for the CSF
+/// tank without artificial viscosity.)
 pub const SPARSE_SUPPORT: f64 = 0.4;
 
 /// Eq. 91: d rho_i / dt = -rho_i tr(grad u)_i, the velocity gradient renormalised from `sums`
