@@ -91,7 +91,7 @@ fn with_images_and_the_renormalised_continuity_the_metre_tank_meets_validation_1
     scene.physics.wall_images = true;
     scene.numerics.continuity = Continuity::Renormalised;
     let (length, depth) = (scene.tank.length, scene.fill.height);
-    let omega = reference::sloshing_frequency(1, length, depth, 9.81, 0.0);
+    let omega = reference::sloshing_frequency(1, length, depth, scene.gravity().norm(), 0.0);
     scene.output.end_time = 10.0 * 2.0 * std::f64::consts::PI / omega;
     scene.output.interval = scene.output.end_time / 400.0;
     let (_, _, zeta) = free_decay::<2>(&scene).unwrap();

@@ -167,10 +167,10 @@ pub(super) struct Scratch<const D: usize> {
     /// `TOTALS_CHUNK` liquid particles.
     pub(super) drift_energy: Vec<[f64; 2]>,
     /// The renormalisation's sums in the grid's slot order, without the CSF; empty otherwise.
-    /// Eq. 91 sums the mid-step's in them too, which the evaluation then overwrites.
     renormalisation_sums: Vec<renormalisation::Sums<D>>,
     /// The same with the liquid part of the CSF's colour gradient, with the CSF; empty
-    /// otherwise.
+    /// otherwise. Eq. 91 sums the mid-step's in whichever of the two the run holds, which the
+    /// evaluation then overwrites.
     renormalisation_csf_sums: Vec<WithColour<D>>,
     /// Eq. 78's divergence-free velocity gradient of each liquid particle and the wall
     /// particles' normals out of the tank; empty when it is off.
