@@ -41,7 +41,8 @@ struct Options {
     /// The artificial viscosity's form in every case: eq. 17 or eq. 78 (the scenes' default).
     #[arg(long, value_enum, default_value_t = Form::Reconstructed)]
     artificial_viscosity: Form,
-    /// The laminar term's operator in every case but Lamb's wave (eq. 79 always): eq. 50 or eq. 79.
+    /// The laminar term's operator in every case: eq. 50, eq. 79 or eq. 92 (Lamb's wave takes
+    /// eq. 79 unless eq. 92 is asked for).
     #[arg(long, value_enum, default_value_t = Operator::Morris)]
     laminar_operator: Operator,
     /// The millimetre tank's surface tension: its CSF, or none (gravity alone, omega_1 = 50.0
@@ -104,6 +105,7 @@ enum Diffusion {
 enum Operator {
     Morris,
     MonaghanCleary,
+    Stress,
 }
 
 /// The scene's numerics with the options' forms, delta, CFL factor and h / dx.
@@ -135,6 +137,7 @@ fn with_numerics(s: &mut Scene, options: &Options) {
     s.numerics.laminar_operator = match options.laminar_operator {
         Operator::Morris => LaminarOperator::Morris,
         Operator::MonaghanCleary => LaminarOperator::MonaghanCleary,
+        Operator::Stress => LaminarOperator::Stress,
     };
 }
 
@@ -177,9 +180,11 @@ fn cases(options: &Options) -> Vec<Case> {
     modelled.physics.wall_model = Switch::On;
     let mut side_walls = modelled.clone();
     side_walls.physics.side_walls = Switch::On;
-    // validation 2's wave, whose bulk decay only eq. 79 gives (docs/validation.md 6d)
+    // validation 2's wave, whose bulk decay eq. 79 gives, and eq. 92 (docs/validation.md 6d, 6g)
     let mut lamb = free_decay(viscous_standing_wave(along, 0.01));
-    lamb.numerics.laminar_operator = LaminarOperator::MonaghanCleary;
+    if lamb.numerics.laminar_operator != LaminarOperator::Stress {
+        lamb.numerics.laminar_operator = LaminarOperator::MonaghanCleary;
+    }
     vec![
         Case { name: "metre tank, free-slip".into(), scene: free_decay(metre) },
         Case { name: "same, alpha = 0".into(), scene: free_decay(metre_without_artificial) },

@@ -77,8 +77,8 @@
     <!-- 18 --><ScalarVariable name="numerics.artificial_viscosity" valueReference="30" description="what the artificial viscosity damps: 0 the pairs' whole approach (formulation eq. 17), 1 the approach less its linear part, and at walls the normal approach only (eq. 78)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- 19 --><ScalarVariable name="numerics.laminar_operator" valueReference="31" description="how the laminar term discretises nu lap u: 0 Morris et al. (formulation eq. 50; half the dissipation of an irrotational flow), 1 Monaghan &amp; Cleary (eq. 79)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <!-- 19 --><ScalarVariable name="numerics.laminar_operator" valueReference="31" description="how the laminar term discretises nu lap u: 0 Morris et al. (formulation eq. 50; half the dissipation of an irrotational flow), 1 Monaghan &amp; Cleary (eq. 79), 2 the viscous stress's divergence (eq. 92; eq. 50 by no-slip walls)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- 20 --><ScalarVariable name="numerics.continuity" valueReference="41" description="how the continuity equation takes the velocity divergence: 0 as formulation eq. 18, 1 renormalised (eq. 91), exact for a linear flow on any particle arrangement, so that a smooth sloshing mode makes no sound of its own (with physics.wall_images; docs/validation.md 6f)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>

@@ -3,7 +3,7 @@
 //! that do not depend on the thread count.
 
 use slosh::run::simulation::Simulation;
-use slosh::scene::{Continuity, Motion, Scene, Switch};
+use slosh::scene::{Continuity, LaminarOperator, Motion, Scene, Switch};
 use slosh::solver::Solver;
 use slosh::solver::frame::{to_solver, to_world};
 use slosh::studies::scenes::example_scene;
@@ -146,10 +146,14 @@ fn one_and_two_threads_give_identical_time_series() {
     let mut scene = tank();
     scene.motion = Motion::Harmonic { amplitude: 0.01, frequency: 2.0, direction: [1.0, 0.0, 0.0], ramp_time: 0.1 };
     scene.output.end_time = 0.3;
-    // the walls as images (eq. 90) and the renormalised continuity (eq. 91) sum their own pairs
+    // the walls as images (eq. 90) and the renormalised continuity (eq. 91) sum their own pairs,
     let mut renormalised = scene.clone();
     renormalised.physics.wall_images = true;
     renormalised.numerics.continuity = Continuity::Renormalised;
+    // and the stress's divergence (eq. 92) beside eq. 50's pairs by the no-slip walls
+    let mut stress = renormalised.clone();
+    (stress.fluid.viscosity, stress.physics.laminar_viscosity) = (1.0e-4, Switch::On);
+    stress.numerics.laminar_operator = LaminarOperator::Stress;
     let run = |scene: &Scene, threads: usize| {
         let mut s = scene.clone();
         s.numerics.threads = threads;
@@ -159,7 +163,7 @@ fn one_and_two_threads_give_identical_time_series() {
         )
         .unwrap()
     };
-    for scene in [scene, renormalised] {
+    for scene in [scene, renormalised, stress] {
         assert_eq!(run(&scene, 1), run(&scene, 2));
     }
 }

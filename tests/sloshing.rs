@@ -2,7 +2,7 @@
 //! omega_1^2 = g k tanh(k h); forced surge below resonance against linear potential theory
 //! (shared/reference/analytic.md); the viscous standing wave against Lamb's decay rate 2 nu k^2.
 
-use slosh::scene::{ArtificialViscosity, Continuity, LaminarOperator, WallSlip};
+use slosh::scene::{ArtificialViscosity, Continuity, LaminarOperator, Scene, SurfaceTensionModel, Switch, WallSlip};
 use slosh::studies::reference;
 use slosh::studies::scenes::{example_scene, viscous_standing_wave};
 use slosh::studies::validation::{forced_surge, free_decay};
@@ -77,6 +77,75 @@ fn viscous_standing_wave_decays_at_lambs_rate() {
         100.0 * (measured / zeta - 1.0)
     );
     assert!((measured / zeta - 1.0).abs() < 0.10);
+}
+
+/// The scene with the walls as the liquid's images (eq. 90), the continuity's divergence
+/// renormalised (eq. 91) and the laminar term as the viscous stress's divergence (eq. 92), run
+/// for `periods` first-mode periods of gravity waves.
+fn with_images_eq_91_and_92(mut scene: Scene, periods: f64) -> Scene {
+    scene.physics.wall_images = true;
+    scene.numerics.continuity = Continuity::Renormalised;
+    scene.numerics.laminar_operator = LaminarOperator::Stress;
+    let (length, depth) = (scene.tank.length, scene.fill.height);
+    let omega = reference::sloshing_frequency(1, length, depth, scene.gravity().norm(), 0.0);
+    scene.output.end_time = periods * 2.0 * std::f64::consts::PI / omega;
+    scene.output.interval = scene.output.end_time / (40.0 * periods);
+    scene
+}
+
+/// Validation 2 with eqs. 90-92 (docs/validation.md 6g): the stress's divergence dissipates
+/// 2 mu e:e, as eq. 79 does, and the wave makes no sound that would add to it.
+#[test]
+fn with_images_eq_91_and_the_stress_operator_the_viscous_standing_wave_decays_at_lambs_rate() {
+    let zeta = 0.01;
+    let scene = with_images_eq_91_and_92(viscous_standing_wave(40.0, zeta), 10.0);
+    let (_, _, measured) = free_decay::<2>(&scene).unwrap();
+    eprintln!(
+        "viscous standing wave, eqs. 90-92, L/40, 10 periods: damping ratio {:.4} % ({:+.1} %)",
+        100.0 * measured,
+        100.0 * (measured / zeta - 1.0)
+    );
+    // Measured -8.5 % (docs/validation.md 6g).
+    assert!((measured / zeta - 1.0).abs() < 0.10);
+}
+
+/// The millimetre tank (capillary_sloshing.toml, 11.3 mm, L/40) without surface tension, free
+/// decay over 10 periods with eqs. 90-92 and the laminar term on: (fitted damping ratio, the
+/// theory's) with `slip` walls: the bulk's 2 nu k^2 / omega, and no-slip the bottom and end
+/// walls' Stokes layers (eq. 70) too, resolved.
+fn gravity_millimetre_tank(slip: WallSlip) -> (f64, f64) {
+    let mut scene = example_scene("capillary_sloshing");
+    scene.surface_tension.model = SurfaceTensionModel::None;
+    (scene.physics.wall_slip, scene.physics.laminar_viscosity) = (slip, Switch::On);
+    (scene.physics.side_walls, scene.physics.wall_model) = (Switch::Off, Switch::Off);
+    let scene = with_images_eq_91_and_92(scene, 10.0);
+    let groups = scene.resolve().groups;
+    let walls = if slip == WallSlip::FreeSlip { 0.0 } else { groups.viscous_damping_ratio };
+    let (_, _, zeta) = free_decay::<2>(&scene).unwrap();
+    eprintln!(
+        "gravity millimetre tank, {slip:?}, eqs. 90-92, L/40, 10 periods: damping ratio {:.4} % against {:.4} %",
+        100.0 * zeta,
+        100.0 * (groups.bulk_damping_ratio + walls)
+    );
+    (zeta, groups.bulk_damping_ratio + walls)
+}
+
+/// Issue 13, validation 3 without the CSF (docs/validation.md 6g): free-slip, the bulk's decay
+/// within 0.1 % of critical.
+#[test]
+fn with_images_eq_91_and_the_stress_operator_the_free_slip_millimetre_tank_decays_at_the_bulks_rate() {
+    let (zeta, theory) = gravity_millimetre_tank(WallSlip::FreeSlip);
+    // Measured 0.338 % against 0.309 %.
+    assert!((zeta - theory).abs() < 1e-3, "damping ratio {zeta} against {theory}");
+}
+
+/// Issue 13, validation 4 without the CSF (docs/validation.md 6g): no-slip, the layers resolved
+/// (0.6 spacings across), the bulk's and the walls' decay within 15 %.
+#[test]
+fn with_images_eq_91_and_the_stress_operator_the_no_slip_millimetre_tank_decays_at_eq_70s_rate() {
+    let (zeta, theory) = gravity_millimetre_tank(WallSlip::NoSlip);
+    // Measured 1.101 % against 1.194 % (-7.8 %).
+    assert!((zeta / theory - 1.0).abs() < 0.15, "damping ratio {zeta} against {theory}");
 }
 
 /// Issue 13, validation 1: the metre tank of water, free-slip, L/40, decays over 10 periods at

@@ -352,9 +352,12 @@ pub static VARIABLES: &[Variable] = &[
     enumeration(
         "numerics.laminar_operator",
         31,
-        2,
-        "how the laminar term discretises nu lap u: 0 Morris et al. (formulation eq. 50; half the dissipation of an irrotational flow), 1 Monaghan & Cleary (eq. 79)",
-        choice!([LaminarOperator::Morris, LaminarOperator::MonaghanCleary], scene.numerics.laminar_operator),
+        3,
+        "how the laminar term discretises nu lap u: 0 Morris et al. (formulation eq. 50; half the dissipation of an irrotational flow), 1 Monaghan & Cleary (eq. 79), 2 the viscous stress's divergence (eq. 92; eq. 50 by no-slip walls)",
+        choice!(
+            [LaminarOperator::Morris, LaminarOperator::MonaghanCleary, LaminarOperator::Stress],
+            scene.numerics.laminar_operator
+        ),
     ),
     enumeration(
         "numerics.continuity",

@@ -2,7 +2,7 @@
 //! concrete values, in the order each needs the last.
 
 use super::dimensionless::{self, Groups, Scales};
-use super::{ArtificialViscosity, Continuity, Scene, SurfaceTensionModel, WallSlip};
+use super::{ArtificialViscosity, Continuity, LaminarOperator, Scene, SurfaceTensionModel, WallSlip};
 use crate::sph::kernel;
 use crate::sph::pairwise_force::Pairwise;
 use crate::sph::stokes_layer::StokesLayer;
@@ -191,6 +191,12 @@ impl Scene {
         }
         if self.numerics.continuity == Continuity::Renormalised {
             lines.push("continuity: the velocity divergence renormalised (eq. 91)".into());
+        }
+        if resolved.laminar_viscosity && self.numerics.laminar_operator == LaminarOperator::Stress {
+            lines.push(
+                "laminar term: the viscous stress's divergence (eq. 92), eq. 50 within a support of no-slip walls"
+                    .into(),
+            );
         }
         lines.push(match resolved.settling {
             Some(s) => format!(

@@ -133,7 +133,18 @@ impl<const D: usize> Config<D> {
     /// Whether a pass needs the renormalisation's sums: the renormalised gradients (eqs. 20-21,
     /// 78), or B_i over the liquid and the colour gradient of the CSF's normals (eq. 25).
     pub fn renormalises(&self) -> bool {
-        self.density_diffusion == DensityDiffusion::Renormalised || self.reconstructed_viscosity || self.csf.is_some()
+        self.density_diffusion == DensityDiffusion::Renormalised || self.velocity_gradients() || self.csf.is_some()
+    }
+
+    /// Whether a pass needs each liquid particle's renormalised velocity gradient: eq. 78's
+    /// reconstruction, or eq. 92's stress.
+    pub fn velocity_gradients(&self) -> bool {
+        self.reconstructed_viscosity || self.stress_viscosity()
+    }
+
+    /// Whether the laminar term runs as eq. 92, the viscous stress's divergence.
+    pub fn stress_viscosity(&self) -> bool {
+        self.laminar_viscosity && self.laminar_operator == LaminarOperator::Stress
     }
 
     /// The tank's plane walls as mirrors within the kernel's reach (eqs. 88, 90); a periodic

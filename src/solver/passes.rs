@@ -27,7 +27,7 @@ use crate::sph::boundary::WallSums;
 use crate::sph::continuity;
 use crate::sph::eos::Tait;
 use crate::sph::kernel::WendlandC2;
-use crate::sph::mirror;
+use crate::sph::mirror::{self, Mirrors};
 use crate::sph::momentum;
 use crate::sph::neighbours::CellGrid;
 use crate::sph::pairwise_force::Pairwise;
@@ -172,8 +172,9 @@ pub(super) struct Scratch<const D: usize> {
     /// otherwise. Eq. 91 sums the mid-step's in whichever of the two the run holds, which the
     /// evaluation then overwrites.
     renormalisation_csf_sums: Vec<WithColour<D>>,
-    /// Eq. 78's divergence-free velocity gradient of each liquid particle and the wall
-    /// particles' normals out of the tank; empty when it is off.
+    /// The divergence-free velocity gradient of each liquid particle, for eq. 78 or eq. 92
+    /// (empty when neither runs), and the wall particles' normals out of the tank (eq. 78; empty
+    /// when it is off).
     divergence_free_gradients: Vec<SMatrix<f64, D, D>>,
     wall_normals: Vec<SVector<f64, D>>,
     neighbours: Vec<Neighbour<D>>,
@@ -205,7 +206,7 @@ impl<const D: usize> Scratch<D> {
                 Vec::new()
             },
             renormalisation_csf_sums: if config.csf.is_some() { vec![WithColour::default(); nf] } else { Vec::new() },
-            divergence_free_gradients: if config.reconstructed_viscosity {
+            divergence_free_gradients: if config.velocity_gradients() {
                 vec![SMatrix::zeros(); nf]
             } else {
                 Vec::new()
@@ -494,7 +495,7 @@ pub(super) fn limits<const D: usize>(config: &Config<D>, state: &State<D>) -> Li
     let p = &state.particles;
     let max_speed = p.velocity.par_iter().map(|u| u.norm()).reduce(|| 0.0, f64::max);
     let max_acceleration = state.acceleration.par_iter().map(|a| a.norm()).reduce(|| 0.0, f64::max);
-    let nu = config.laminar_viscosity.then_some(config.laminar_operator.stiffest_viscosity(config.nu));
+    let nu = config.laminar_viscosity.then_some(config.laminar_operator.stiffest_viscosity(config.nu, D));
     Limits::new(&config.factors, config.h, config.eos.c0, max_speed, max_acceleration, nu, config.capillarity)
 }
 
@@ -529,7 +530,7 @@ pub(super) fn evaluate<const D: usize>(
     }
     let terms = PairTerms::of(config);
     let mut by_slot = std::mem::take(&mut scratch.pair_rates);
-    let pair_power = fluid_pair_rates(&terms, &config.instructions, scratch, &mut by_slot);
+    let pair_power = fluid_pair_rates(&terms, &config.instructions, &p.position, scratch, &mut by_slot);
     let mut partials = std::mem::take(&mut scratch.partials);
     let scratch_view: &Scratch<D> = scratch;
     let instructions = config.instructions;
@@ -625,7 +626,7 @@ fn renormalise<const D: usize>(config: &Config<D>, scratch: &mut Scratch<D>) {
 
 /// `renormalise` into `by_slot`, one accumulator per liquid slot.
 fn renormalise_into<const D: usize, T: LiquidSums<D>>(config: &Config<D>, scratch: &mut Scratch<D>, by_slot: &mut [T]) {
-    let (kernel, velocity, neighbours) = (config.kernel, config.reconstructed_viscosity, scratch.neighbours.as_slice());
+    let (kernel, velocity, neighbours) = (config.kernel, config.velocity_gradients(), scratch.neighbours.as_slice());
     by_slot.fill(T::default());
     scratch.grid.for_each_fluid_pair(
         &config.instructions,
@@ -824,6 +825,11 @@ struct PairTerms<const D: usize> {
     laminar_walls: bool,
     reconstructed: bool,
     monaghan_cleary: bool,
+    /// Eq. 92 on the liquid pairs away from the walls.
+    stress: bool,
+    /// The no-slip walls, which eq. 92's pairs keep their distance from; None without walls or
+    /// at free-slip ones, free of shear as eq. 92 takes a surface without neighbours.
+    mirrors: Option<Mirrors<D>>,
     pairwise: Option<Pairwise>,
     diffusion: DensityDiffusion,
 }
@@ -868,9 +874,18 @@ impl<const D: usize> PairTerms<D> {
             laminar_walls: config.laminar_viscosity && config.wall_slip != WallSlip::FreeSlip,
             reconstructed: config.reconstructed_viscosity,
             monaghan_cleary: config.laminar_operator == LaminarOperator::MonaghanCleary,
+            stress: config.stress_viscosity(),
+            mirrors: (config.walls && config.wall_slip != WallSlip::FreeSlip).then(|| config.mirrors()),
             pairwise: config.pairwise,
             diffusion: config.density_diffusion,
         }
+    }
+
+    /// Whether the liquid pair at x_i, x_j takes eq. 92: neither is within a kernel support of
+    /// a no-slip wall, where eq. 50 takes the shear (docs/validation.md 6g).
+    #[inline(always)]
+    fn stress_pair(&self, x_i: &SVector<f64, D>, x_j: &SVector<f64, D>) -> bool {
+        self.stress && !self.mirrors.is_some_and(|m| m.within_reach(x_i) || m.within_reach(x_j))
     }
 
     /// The shared part of pair i, j at x_ij = x_i - x_j, |x_ij| = r, with `approach_seen` the
@@ -973,6 +988,7 @@ impl<const D: usize> Default for PairRates<D> {
 fn fluid_pair_rates<const D: usize>(
     terms: &PairTerms<D>,
     instructions: &Instructions,
+    positions: &[SVector<f64, D>],
     scratch: &Scratch<D>,
     by_slot: &mut [PairRates<D>],
 ) -> Terms {
@@ -996,13 +1012,25 @@ fn fluid_pair_rates<const D: usize>(
             };
             let s = terms.shared(r, me, n, approach, approach_seen);
             let (m_i, m_j) = (me.mass, n.mass);
-            let side_i = terms.side(&s, x_ij, &me.velocity, &u_ij, m_j, terms.laminar);
-            let side_j = terms.side(&s, &-x_ij, &n.velocity, &-u_ij, m_i, terms.laminar);
+            let stress_pair = terms.stress_pair(&positions[i], &positions[j]);
+            let laminar_pair = terms.laminar && !stress_pair;
+            let side_i = terms.side(&s, x_ij, &me.velocity, &u_ij, m_j, laminar_pair);
+            let side_j = terms.side(&s, &-x_ij, &n.velocity, &-u_ij, m_i, laminar_pair);
             a_i.acceleration += side_i.acceleration;
             a_j.acceleration += side_j.acceleration;
             power.pressure += m_i * side_i.pressure + m_j * side_j.pressure;
             power.artificial_viscosity += m_i * side_i.artificial_viscosity + m_j * side_j.artificial_viscosity;
             power.laminar_viscosity += m_i * side_i.laminar_viscosity + m_j * side_j.laminar_viscosity;
+            if stress_pair {
+                // eq. 92: m_j (tau_i / rho_i^2 + tau_j / rho_j^2) grad_i W_ij, j the same with
+                // m_i and grad_j W_ji = -grad_i W_ij
+                let stresses = viscosity::stress_over_rho2(terms.nu, &gradients[i], me.inv_density)
+                    + viscosity::stress_over_rho2(terms.nu, &gradients[j], n.inv_density);
+                let a = stresses * (x_ij * s.f);
+                let (a_to_i, a_to_j) = (a * m_j, a * -m_i);
+                (a_i.acceleration, a_j.acceleration) = (a_i.acceleration + a_to_i, a_j.acceleration + a_to_j);
+                power.laminar_viscosity += m_i * me.velocity.dot(&a_to_i) + m_j * n.velocity.dot(&a_to_j);
+            }
             if let Some(pairwise) = &terms.pairwise {
                 // eq. 39 is antisymmetric: j takes -F exactly
                 let force = pairwise.pair_force(false, x_ij, r);

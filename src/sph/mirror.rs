@@ -60,6 +60,11 @@ impl<const D: usize> Mirrors<D> {
         (image.point != *x).then_some(image)
     }
 
+    /// Whether a wall is within reach of x: whether x has an image (`for_each_image`).
+    pub fn within_reach(&self, x: &SVector<f64, D>) -> bool {
+        (0..D).any(|axis| self.walled[axis] && (x[axis] < self.reach || self.extent[axis] - x[axis] < self.reach))
+    }
+
     /// Calls `visit` for each image of x within reach: every non-empty set of the walls nearer
     /// than `reach`, at most one per axis.
     pub fn for_each_image(&self, x: &SVector<f64, D>, mut visit: impl FnMut(Image<D>)) {
@@ -119,6 +124,16 @@ mod tests {
             corner,
             vec![SVector::from([-0.25, 0.5]), SVector::from([0.25, -0.5]), SVector::from([-0.25, -0.5])]
         );
+    }
+
+    #[test]
+    fn a_wall_is_within_reach_where_a_point_has_an_image() {
+        let mirrors = Mirrors { extent: SVector::from([10.0, 5.0]), walled: [true, true], reach: 2.0 };
+        for x in [[5.0, 2.5], [9.5, 2.5], [0.25, 0.5], [5.0, 4.0], [2.0, 2.0], [5.0, 3.0]] {
+            assert_eq!(mirrors.within_reach(&SVector::from(x)), !images(x).is_empty(), "{x:?}");
+        }
+        let periodic = Mirrors { walled: [false, true], ..mirrors };
+        assert!(!periodic.within_reach(&SVector::from([0.5, 2.5])));
     }
 
     #[test]

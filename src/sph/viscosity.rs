@@ -1,5 +1,6 @@
 //! Viscous terms of the momentum equation (docs/formulation.md eq. 16): Monaghan's artificial viscosity
-//! (eq. 17, beta = 0) and the laminar term of Morris, Fox & Zhu (1997).
+//! (eq. 17, beta = 0; eq. 78) and the laminar term: Morris, Fox & Zhu (1997), eq. 50; Monaghan &
+//! Cleary, eq. 79; or the viscous stress's divergence, eq. 92.
 
 use nalgebra::SMatrix;
 use serde::{Deserialize, Serialize};
@@ -27,18 +28,34 @@ pub enum LaminarOperator {
     /// Monaghan & Cleary (Monaghan 2005), eq. 79: along the pair, K = 2 (d + 2). It dissipates
     /// 2 mu e:e (plus a bulk term mu (div u)^2 a weakly compressible liquid barely has).
     MonaghanCleary,
+    /// Eq. 92: the divergence of the viscous stress 2 mu (e - div u / d I), built from eq. 78's
+    /// renormalised velocity gradients, in the symmetric pair form of the pressure term; with no
+    /// particles beyond a free surface the surface is free of traction, so a standing wave
+    /// dissipates 2 mu e:e. Pairs within a kernel support of a no-slip wall take eq. 50, whose
+    /// wall shear is validated and which damps what a gradient does not see; a free-slip wall
+    /// is free of shear to it, as a free surface (docs/validation.md 6g).
+    Stress,
 }
 
 impl LaminarOperator {
-    /// The viscosity of the operator's stiffest modes, which bounds an explicit step: eq. 50 is
-    /// nu lap u, while eq. 79 tends to nu lap u + 2 nu grad div u (Monaghan 2005), so its
-    /// longitudinal modes diffuse at 3 nu.
-    pub fn stiffest_viscosity(self, nu: f64) -> f64 {
+    /// The viscosity of the operator's stiffest modes in `dimension` dimensions, which bounds an
+    /// explicit step: eq. 50 is nu lap u, while eq. 79 tends to nu lap u + 2 nu grad div u
+    /// (Monaghan 2005), so its longitudinal modes diffuse at 3 nu; eq. 92 tends to nu lap u +
+    /// nu (1 - 2/d) grad div u, its longitudinal modes at (2 - 2/d) nu.
+    pub fn stiffest_viscosity(self, nu: f64, dimension: usize) -> f64 {
         match self {
             LaminarOperator::Morris => nu,
             LaminarOperator::MonaghanCleary => 3.0 * nu,
+            LaminarOperator::Stress => (2.0 - 2.0 / dimension as f64) * nu,
         }
     }
+}
+
+/// Eq. 92's tau / rho^2 of a particle, nu (G + G^T) / rho, with G its velocity gradient less
+/// the compression (`divergence_free_part`): 2 mu (e - div u / d I) / rho^2.
+#[inline]
+pub fn stress_over_rho2<const D: usize>(nu: f64, g: &SMatrix<f64, D, D>, inv_density: f64) -> SMatrix<f64, D, D> {
+    (g + g.transpose()) * (nu * inv_density)
 }
 
 /// The seed's regulariser eta^2 = 0.001 h^2 in the denominators of eqs. 16-17.
@@ -83,4 +100,34 @@ pub fn monaghan_cleary_coefficient<const D: usize>(nu: f64, m_j: f64, approach: 
 #[inline]
 pub fn laminar_viscosity_coefficient(nu: f64, inv_density_sum: f64, gradient_factor: f64, r: f64, inv_r2: f64) -> f64 {
     nu * inv_density_sum * gradient_factor * r * r * inv_r2
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sph::kernel::WendlandC2;
+    use nalgebra::SVector;
+
+    /// Eq. 92's pair sum on a square lattice (h = 2 dx) for the shear flow u = (z^2, 0), whose
+    /// velocity gradient is exact at every particle: (1 / rho) div tau = nu lap u = (2 nu, 0),
+    /// times the lattice's B_zz (eq. 21), which is 1 to 1e-3: on a symmetric neighbourhood the
+    /// pair form is exact for a linear stress up to B.
+    #[test]
+    fn the_stress_pairs_give_the_laplacian_of_a_quadratic_shear_flow() {
+        let (dx, rho, nu) = (1.0e-3, 1000.0, 1.0e-6);
+        let kernel = WendlandC2::<2>::new(2.0 * dx);
+        let gradient = |x: &SVector<f64, 2>| SMatrix::<f64, 2, 2>::new(0.0, 2.0 * x[1], 0.0, 0.0);
+        let x_i = SVector::from([0.0, 0.5 * dx]);
+        let s_i = stress_over_rho2(nu, &gradient(&x_i), 1.0 / rho);
+        let (mut a, mut b_zz) = (SVector::<f64, 2>::zeros(), 0.0);
+        for (k, l) in (-6..=6).flat_map(|k| (-6..=6).map(move |l| (k, l))).filter(|&kl| kl != (0, 0)) {
+            let x_j = x_i + SVector::from([k as f64, l as f64]) * dx;
+            let (x_ij, m_j) = (x_i - x_j, rho * dx * dx);
+            let grad_w = kernel.gradient(&x_ij, x_ij.norm());
+            a += (s_i + stress_over_rho2(nu, &gradient(&x_j), 1.0 / rho)) * grad_w * m_j;
+            b_zz -= x_ij[1] * grad_w[1] * m_j / rho;
+        }
+        assert!((b_zz - 1.0).abs() < 1e-3, "B_zz = {b_zz}");
+        assert!((a[0] / (2.0 * nu * b_zz) - 1.0).abs() < 1e-12 && a[1].abs() < 1e-12 * nu, "a = {a:?}, B_zz = {b_zz}");
+    }
 }
