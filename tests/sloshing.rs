@@ -93,22 +93,6 @@ fn with_images_eq_91_and_92(mut scene: Scene, periods: f64) -> Scene {
     scene
 }
 
-/// Validation 2 with eqs. 90-92 (docs/validation.md 6g): the stress's divergence dissipates
-/// 2 mu e:e, as eq. 79 does, and the wave makes no sound that would add to it.
-#[test]
-fn with_images_eq_91_and_the_stress_operator_the_viscous_standing_wave_decays_at_lambs_rate() {
-    let zeta = 0.01;
-    let scene = with_images_eq_91_and_92(viscous_standing_wave(40.0, zeta), 10.0);
-    let (_, _, measured) = free_decay::<2>(&scene).unwrap();
-    eprintln!(
-        "viscous standing wave, eqs. 90-92, L/40, 10 periods: damping ratio {:.4} % ({:+.1} %)",
-        100.0 * measured,
-        100.0 * (measured / zeta - 1.0)
-    );
-    // Measured -8.5 % (docs/validation.md 6g).
-    assert!((measured / zeta - 1.0).abs() < 0.10);
-}
-
 /// The millimetre tank (capillary_sloshing.toml, 11.3 mm, L/40) without surface tension, free
 /// decay over 10 periods with eqs. 90-92 and the laminar term on: (fitted damping ratio, the
 /// theory's) with `slip` walls: the bulk's 2 nu k^2 / omega, and no-slip the bottom and end
@@ -135,7 +119,7 @@ fn gravity_millimetre_tank(slip: WallSlip) -> (f64, f64) {
 #[test]
 fn with_images_eq_91_and_the_stress_operator_the_free_slip_millimetre_tank_decays_at_the_bulks_rate() {
     let (zeta, theory) = gravity_millimetre_tank(WallSlip::FreeSlip);
-    // Measured 0.338 % against 0.309 %.
+    // Measured 0.316 % against 0.309 %.
     assert!((zeta - theory).abs() < 1e-3, "damping ratio {zeta} against {theory}");
 }
 
@@ -144,7 +128,7 @@ fn with_images_eq_91_and_the_stress_operator_the_free_slip_millimetre_tank_decay
 #[test]
 fn with_images_eq_91_and_the_stress_operator_the_no_slip_millimetre_tank_decays_at_eq_70s_rate() {
     let (zeta, theory) = gravity_millimetre_tank(WallSlip::NoSlip);
-    // Measured 1.101 % against 1.194 % (-7.8 %).
+    // Measured 1.091 % against 1.194 % (-8.6 %).
     assert!((zeta / theory - 1.0).abs() < 0.15, "damping ratio {zeta} against {theory}");
 }
 

@@ -1013,9 +1013,14 @@ fn fluid_pair_rates<const D: usize>(
             let s = terms.shared(r, me, n, approach, approach_seen);
             let (m_i, m_j) = (me.mass, n.mass);
             let stress_pair = terms.stress_pair(&positions[i], &positions[j]);
-            let laminar_pair = terms.laminar && !stress_pair;
-            let side_i = terms.side(&s, x_ij, &me.velocity, &u_ij, m_j, laminar_pair);
-            let side_j = terms.side(&s, &-x_ij, &n.velocity, &-u_ij, m_i, laminar_pair);
+            // eq. 92's pairs keep eq. 50 on what the gradients do not see
+            let u_seen = if stress_pair {
+                viscosity::unresolved_velocity(&u_ij, &gradients[i], &gradients[j], x_ij)
+            } else {
+                u_ij
+            };
+            let side_i = terms.side(&s, x_ij, &me.velocity, &u_seen, m_j, terms.laminar);
+            let side_j = terms.side(&s, &-x_ij, &n.velocity, &-u_seen, m_i, terms.laminar);
             a_i.acceleration += side_i.acceleration;
             a_j.acceleration += side_j.acceleration;
             power.pressure += m_i * side_i.pressure + m_j * side_j.pressure;

@@ -2,7 +2,7 @@
 //! (eq. 17, beta = 0; eq. 78) and the laminar term: Morris, Fox & Zhu (1997), eq. 50; Monaghan &
 //! Cleary, eq. 79; or the viscous stress's divergence, eq. 92.
 
-use nalgebra::SMatrix;
+use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 /// Which velocity difference eq. 17 damps.
@@ -31,9 +31,10 @@ pub enum LaminarOperator {
     /// Eq. 92: the divergence of the viscous stress 2 mu (e - div u / d I), built from eq. 78's
     /// renormalised velocity gradients, in the symmetric pair form of the pressure term; with no
     /// particles beyond a free surface the surface is free of traction, so a standing wave
-    /// dissipates 2 mu e:e. Pairs within a kernel support of a no-slip wall take eq. 50, whose
-    /// wall shear is validated and which damps what a gradient does not see; a free-slip wall
-    /// is free of shear to it, as a free surface (docs/validation.md 6g).
+    /// dissipates 2 mu e:e. With it eq. 50 on what the gradients do not see
+    /// (`unresolved_velocity`), and pairs within a kernel support of a no-slip wall take eq. 50
+    /// as it is, whose wall shear is validated; a free-slip wall is free of shear to it, as a
+    /// free surface (docs/validation.md 6g).
     Stress,
 }
 
@@ -102,11 +103,23 @@ pub fn laminar_viscosity_coefficient(nu: f64, inv_density_sum: f64, gradient_fac
     nu * inv_density_sum * gradient_factor * r * r * inv_r2
 }
 
+/// What eq. 92's pairs give eq. 50 to damp: u_ij less the linear field's (G_i + G_j) x_ij / 2,
+/// nothing for a divergence-free flow up to quadratic (the midpoint rule), all of a velocity that
+/// alternates from particle to particle (whose gradient is zero).
+#[inline]
+pub fn unresolved_velocity<const D: usize>(
+    u_ij: &SVector<f64, D>,
+    g_i: &SMatrix<f64, D, D>,
+    g_j: &SMatrix<f64, D, D>,
+    x_ij: &SVector<f64, D>,
+) -> SVector<f64, D> {
+    u_ij - (g_i + g_j) * x_ij * 0.5
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::sph::kernel::WendlandC2;
-    use nalgebra::SVector;
 
     /// Eq. 92's pair sum on a square lattice (h = 2 dx) for the shear flow u = (z^2, 0), whose
     /// velocity gradient is exact at every particle: (1 / rho) div tau = nu lap u = (2 nu, 0),
@@ -129,5 +142,19 @@ mod tests {
         }
         assert!((b_zz - 1.0).abs() < 1e-3, "B_zz = {b_zz}");
         assert!((a[0] / (2.0 * nu * b_zz) - 1.0).abs() < 1e-12 && a[1].abs() < 1e-12 * nu, "a = {a:?}, B_zz = {b_zz}");
+    }
+
+    /// The quadratic shear u = (z^2, 0) leaves nothing unresolved between any two points; a
+    /// velocity alternating in sign with no gradient is left whole.
+    #[test]
+    fn a_quadratic_shear_leaves_eq_50_nothing_to_damp() {
+        let velocity = |x: &SVector<f64, 2>| SVector::from([x[1] * x[1], 0.0]);
+        let gradient = |x: &SVector<f64, 2>| SMatrix::<f64, 2, 2>::new(0.0, 2.0 * x[1], 0.0, 0.0);
+        let (x_i, x_j) = (SVector::from([0.3, 1.7]), SVector::from([-0.4, 0.9]));
+        let rest =
+            unresolved_velocity(&(velocity(&x_i) - velocity(&x_j)), &gradient(&x_i), &gradient(&x_j), &(x_i - x_j));
+        assert!(rest.norm() < 1e-15, "{rest:?}");
+        let alternating = SVector::from([2.0, 0.0]);
+        assert_eq!(unresolved_velocity(&alternating, &SMatrix::zeros(), &SMatrix::zeros(), &(x_i - x_j)), alternating);
     }
 }
