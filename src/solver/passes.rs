@@ -8,9 +8,9 @@
 //! | `drift` | predicted velocities u_p, the continuity rate at mid-step (the walls' part from the wall particles or the images), densities and positions at the end of the step | eqs. 18, 61-62, 90 |
 //! | `evaluate`: pressures | p of each liquid particle | eq. 15 |
 //! | `extrapolate_walls` | wall pressure, density and no-slip velocity | eqs. 48-49 (Adami et al. 2012) |
-//! | `renormalise` | L_i and the renormalised density gradients; with eq. 78 the velocity gradients' divergence-free part; with the CSF the liquid part of its normals' sums | eqs. 20-21, 25, 78 |
+//! | `renormalise` | L_i and the renormalised density gradients; with eq. 78 or eq. 92 the velocity gradients' divergence-free part; with the CSF the liquid part of its normals' sums | eqs. 20-21, 25, 78, 92 |
 //! | `surface_tension_pass` | the CSF normals (the walls and images on top of that liquid part), their smoothing near the surface, the CSF acceleration | eqs. 25-36, 40 |
-//! | `fluid_pair_rates` | pressure, artificial and laminar viscosity, pairwise force and density diffusion of each liquid pair, once for both | eqs. 16-17, 19, 39, 50, 78-79 |
+//! | `fluid_pair_rates` | pressure, artificial and laminar viscosity, pairwise force and density diffusion of each liquid pair, once for both | eqs. 16-17, 19, 39, 50, 78-79, 92 |
 //! | `fluid_rates` | the same terms from the wall neighbours or the liquid's images across the walls, body force, surface tension, the 2D side walls' friction and the wall model, the loads on the tank | eqs. 16-17, 39, 44, 50, 66, 76-79, 90 |
 //! | `correct` | velocities (and positions for beta > 0) | eqs. 37-38, 61 |
 //! | `limits` | the stability limits of the next step | eq. 60 |
@@ -825,7 +825,7 @@ struct PairTerms<const D: usize> {
     laminar_walls: bool,
     reconstructed: bool,
     monaghan_cleary: bool,
-    /// Eq. 92 on the liquid pairs away from the walls.
+    /// Eq. 92 on the liquid pairs away from no-slip walls.
     stress: bool,
     /// The no-slip walls, which eq. 92's pairs keep their distance from; None without walls or
     /// at free-slip ones, free of shear as eq. 92 takes a surface without neighbours.
