@@ -79,13 +79,12 @@ fn viscous_standing_wave_decays_at_lambs_rate() {
     assert!((measured / zeta - 1.0).abs() < 0.10);
 }
 
-/// The scene with the walls as the liquid's images (eq. 90), the continuity's divergence
-/// renormalised (eq. 91) and the laminar term as the viscous stress's divergence (eq. 92), run
-/// for `periods` first-mode periods of gravity waves.
-fn with_images_eq_91_and_92(mut scene: Scene, periods: f64) -> Scene {
+/// The scene with the walls as the liquid's images (eq. 90) and the continuity's divergence
+/// renormalised (eq. 91), run for `periods` first-mode periods of gravity waves, sampled 40
+/// times a period.
+fn with_images_and_eq_91(mut scene: Scene, periods: f64) -> Scene {
     scene.physics.wall_images = true;
     scene.numerics.continuity = Continuity::Renormalised;
-    scene.numerics.laminar_operator = LaminarOperator::Stress;
     let (length, depth) = (scene.tank.length, scene.fill.height);
     let omega = reference::sloshing_frequency(1, length, depth, scene.gravity().norm(), 0.0);
     scene.output.end_time = periods * 2.0 * std::f64::consts::PI / omega;
@@ -102,7 +101,8 @@ fn gravity_millimetre_tank(slip: WallSlip) -> (f64, f64) {
     scene.surface_tension.model = SurfaceTensionModel::None;
     (scene.physics.wall_slip, scene.physics.laminar_viscosity) = (slip, Switch::On);
     (scene.physics.side_walls, scene.physics.wall_model) = (Switch::Off, Switch::Off);
-    let scene = with_images_eq_91_and_92(scene, 10.0);
+    scene.numerics.laminar_operator = LaminarOperator::Stress;
+    let scene = with_images_and_eq_91(scene, 10.0);
     let groups = scene.resolve().groups;
     let walls = if slip == WallSlip::FreeSlip { 0.0 } else { groups.viscous_damping_ratio };
     let (_, _, zeta) = free_decay::<2>(&scene).unwrap();
@@ -141,15 +141,9 @@ fn with_images_eq_91_and_the_stress_operator_the_no_slip_millimetre_tank_decays_
 fn with_images_and_the_renormalised_continuity_the_metre_tank_meets_validation_1() {
     let mut scene = example_scene("free_decay");
     scene.physics.wall_slip = WallSlip::FreeSlip;
-    scene.physics.wall_images = true;
-    scene.numerics.continuity = Continuity::Renormalised;
-    let (length, depth) = (scene.tank.length, scene.fill.height);
-    let omega = reference::sloshing_frequency(1, length, depth, scene.gravity().norm(), 0.0);
-    scene.output.end_time = 10.0 * 2.0 * std::f64::consts::PI / omega;
-    scene.output.interval = scene.output.end_time / 400.0;
+    let scene = with_images_and_eq_91(scene, 10.0);
     let (_, _, zeta) = free_decay::<2>(&scene).unwrap();
-    let k = std::f64::consts::PI / length;
-    let bulk = 2.0 * scene.fluid.viscosity * k * k / omega;
+    let bulk = scene.resolve().groups.bulk_damping_ratio;
     eprintln!("metre tank, L/40, 10 periods: damping ratio {:.4} % (the bulk's {:.4} %)", 100.0 * zeta, 100.0 * bulk);
     // Measured 0.083 % (0.238 % with eq. 18, 0.276 % with the wall particles too).
     assert!(zeta > 0.0 && zeta <= 1e-3, "damping ratio {zeta}");

@@ -60,25 +60,29 @@ impl<const D: usize> Mirrors<D> {
         (image.point != *x).then_some(image)
     }
 
+    /// The coordinate on `axis` of x's image across the wall of that axis nearer than `reach`;
+    /// None where neither wall is (or the axis has none).
+    fn reflected(&self, x: &SVector<f64, D>, axis: usize) -> Option<f64> {
+        if !self.walled[axis] {
+            None
+        } else if x[axis] < self.reach {
+            Some(-x[axis])
+        } else if self.extent[axis] - x[axis] < self.reach {
+            Some(2.0 * self.extent[axis] - x[axis])
+        } else {
+            None
+        }
+    }
+
     /// Whether a wall is within reach of x: whether x has an image (`for_each_image`).
     pub fn within_reach(&self, x: &SVector<f64, D>) -> bool {
-        (0..D).any(|axis| self.walled[axis] && (x[axis] < self.reach || self.extent[axis] - x[axis] < self.reach))
+        (0..D).any(|axis| self.reflected(x, axis).is_some())
     }
 
     /// Calls `visit` for each image of x within reach: every non-empty set of the walls nearer
     /// than `reach`, at most one per axis.
     pub fn for_each_image(&self, x: &SVector<f64, D>, mut visit: impl FnMut(Image<D>)) {
-        let mut reflected = [None; D];
-        for (axis, slot) in reflected.iter_mut().enumerate() {
-            if !self.walled[axis] {
-                continue;
-            }
-            if x[axis] < self.reach {
-                *slot = Some(-x[axis]);
-            } else if self.extent[axis] - x[axis] < self.reach {
-                *slot = Some(2.0 * self.extent[axis] - x[axis]);
-            }
-        }
+        let reflected: [Option<f64>; D] = std::array::from_fn(|axis| self.reflected(x, axis));
         for set in 1..(1usize << D) {
             let mut image = Image { point: *x, flip: SVector::repeat(1.0) };
             let mut whole = true;
